@@ -25,6 +25,13 @@ class PlanningClock {
 
 std::string pointText(Point p) { return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; }
 
+void addStats(PlannerStats& total, const PlannerStats& more) {
+  total.expanded += more.expanded;
+  total.generated += more.generated;
+  total.searches += more.searches;
+  total.heuristicUpdates += more.heuristicUpdates;
+}
+
 }  // namespace
 
 Navigator::Navigator(const Grid& trueWorld, Point start, Point goal, Planner& planner, SearchOptions search,
@@ -120,12 +127,17 @@ void Navigator::finishPlanning() {
   }
   // A lookahead-bounded search (RTAA*, LRTA*) cannot prove the goal
   // unreachable unless it exhausts the agent's region in one search; in a
-  // small enclosure it would wander while its learned h rises. So at move
-  // counts 0, 1, 2, 4, 8, ... (amortised O(cells log moves)) the agent checks
-  // its belief itself.
-  if (status == Status::Partial && (moves_ & (moves_ - 1)) == 0 && !goalReachableInBelief()) {
-    phase_ = NavPhase::Unreachable;
-    return;
+  // small enclosure it would wander while its learned h rises. So at the
+  // first plan at or after 0, 1, 2, 4, 8, ... moves since the start, goal move
+  // or relocation (amortised O(cells log moves)) the agent checks its belief
+  // itself. A partial plan may cover several moves, so "at or after".
+  const uint64_t legMoves = moves_ - legStartMoves_;
+  if (status == Status::Partial && legMoves >= nextReachCheck_) {
+    nextReachCheck_ = legMoves == 0 ? 1 : 2 * legMoves;
+    if (!goalReachableInBelief()) {
+      phase_ = NavPhase::Unreachable;
+      return;
+    }
   }
   plan_ = planner_.path();
   const Cell here = world_.index(agent_);
@@ -162,7 +174,7 @@ bool Navigator::goalReachableInBelief() const {
 }
 
 void Navigator::moveOnce() {
-  if (moves_ >= maxMoves_) {
+  if (moves_ - legStartMoves_ >= maxMoves_) {
     phase_ = NavPhase::GaveUp;
     return;
   }
@@ -190,8 +202,10 @@ void Navigator::moveOnce() {
   }
   const std::vector<Cell> changed = options_.knownWorld ? std::vector<Cell>{} : sense();
   if (agent_ == goal_) {
-    // Done: keep the belief truthful for display, but start no more planner work.
+    // Done: keep the belief truthful for display, but start no more planner
+    // work; the planner hears of the changes if the run goes on.
     for (Cell c : changed) belief_.setBlocked(c, world_.blocked(c));
+    untold_.insert(untold_.end(), changed.begin(), changed.end());
     phase_ = NavPhase::Reached;
     return;
   }
@@ -246,9 +260,9 @@ NavigationResult Navigator::result() const {
   r.unreachable = phase_ == NavPhase::Unreachable;
   r.moves = moves_;
   r.cost = cost_;
-  r.expanded = planner_.stats().expanded;
-  r.generated = planner_.stats().generated;
-  r.searches = planner_.stats().searches;
+  r.expanded = statsOffset_.expanded + planner_.stats().expanded;
+  r.generated = statsOffset_.generated + planner_.stats().generated;
+  r.searches = statsOffset_.searches + planner_.stats().searches;
   r.planningMillis = planningMillis_;
   return r;
 }
@@ -267,10 +281,72 @@ bool Navigator::setTrueCell(Point p, bool blocked) {
   if (!options_.knownWorld) return true;  // noticed when sensed
   if (done()) {
     belief_.setBlocked(c, blocked);
+    untold_.push_back(c);
     return true;
   }
   applyChanges({c});
   return true;
+}
+
+bool Navigator::setGoal(Point g) {
+  if (!world_.inBounds(g) || world_.blocked(g)) return false;
+  if (g == goal_) return true;
+  goal_ = g;
+  plan_.clear();
+  planPos_ = 0;
+  phase_ = NavPhase::Planning;
+  legStartMoves_ = moves_;
+  nextReachCheck_ = 0;
+  const PlannerStats before = planner_.stats();
+  {
+    PlanningClock clock(planningMillis_);
+    if (!untold_.empty()) planner_.cellsChanged(untold_);
+    untold_.clear();
+    if (planner_.problem().start != agent_) planner_.moveStart(agent_);
+    planner_.moveGoal(g);
+  }
+  // The default moveGoal resets the planner, which restarts its counts with
+  // this search; a planner that keeps its state counts one more search.
+  if (planner_.stats().searches <= before.searches) addStats(statsOffset_, before);
+  const Problem& p = planner_.problem();
+  if (p.grid != &belief_ || p.start != agent_ || p.goal != g)
+    throw std::logic_error("planner " + std::string(planner_.id()) + " lost its problem in moveGoal");
+  if (agent_ == goal_) reachedWithoutMoving();
+  else if (isDone(planner_.status())) finishPlanning();
+  return true;
+}
+
+bool Navigator::relocateAgent(Point s) {
+  if (!world_.inBounds(s) || world_.blocked(s)) return false;
+  agent_ = start_ = s;
+  trail_.assign(1, world_.index(s));
+  moves_ = 0;
+  cost_ = 0.0;
+  legStartMoves_ = 0;
+  nextReachCheck_ = 0;
+  std::vector<Cell> changed = options_.knownWorld ? std::vector<Cell>{} : sense();
+  for (Cell c : changed) belief_.setBlocked(c, world_.blocked(c));
+  for (Cell c : untold_)
+    if (std::find(changed.begin(), changed.end(), c) == changed.end()) changed.push_back(c);
+  untold_.clear();
+  {
+    PlanningClock clock(planningMillis_);
+    planner_.moveStart(s);
+    if (!changed.empty()) planner_.cellsChanged(changed);
+  }
+  beginReplan();  // the whole old plan is void, whatever the phase
+  if (agent_ == goal_ && phase_ != NavPhase::Reached) reachedWithoutMoving();
+  return true;
+}
+
+void Navigator::reachedWithoutMoving() {
+  {
+    PlanningClock clock(planningMillis_);
+    planner_.run();
+  }
+  plan_.assign(1, world_.index(agent_));
+  planPos_ = 0;
+  phase_ = NavPhase::Reached;
 }
 
 }  // namespace replan

@@ -7,7 +7,8 @@
 // (the others, when the change invalidates or may shorten the plan).
 //
 // The true world may change during the run (setTrueCell); the agent notices
-// a change only when it senses it (known-world mode: at once).
+// a change only when it senses it (known-world mode: at once). The goal may
+// move (setGoal) and the agent may be carried elsewhere (relocateAgent) mid-run.
 #pragma once
 
 #include <chrono>
@@ -24,7 +25,8 @@ struct NavigatorOptions {
   // otherwise the (2r+1)^2 square around the agent. Minimum 1.
   int sensorRadius = 1;
   bool knownWorld = false;  // the agent starts knowing the true world
-  // Safety bound on moves: the run ends in GaveUp instead of making more.
+  // Safety bound on moves since the start, the last goal move or relocation:
+  // the run ends in GaveUp instead of making more.
   // 0 = automatic, 20 * cells + 1000 (Navigator::automaticMaxMoves).
   uint64_t maxMoves = 0;
   // When a non-incremental planner searches again after a sensed change.
@@ -38,8 +40,9 @@ struct NavigatorOptions {
 struct NavigationResult {
   bool reached = false;
   bool unreachable = false;    // the planner proved the goal unreachable
-  uint64_t moves = 0;
-  double cost = 0.0;           // trajectory cost in the true world
+  uint64_t moves = 0;          // since start() (a relocation begins a new trajectory)
+  double cost = 0.0;           // trajectory cost in the true world, since start()
+  // The rest is cumulative over the whole run, goal moves and relocations included.
   uint64_t expanded = 0;
   uint64_t generated = 0;
   uint64_t searches = 0;       // the first search plus every replan / repair
@@ -81,6 +84,23 @@ class Navigator {
   bool setTrueCell(Point p, bool blocked);
 
   const Grid& trueWorld() const { return world_; }
+  // --- moving the goal or the agent; also after the run ended ---------------
+  // The goal moves to g. Refused (false, nothing changes) if g is outside or
+  // blocked in the true world; g == goal() does nothing and returns true.
+  // The agent stays where it is and keeps its belief, sensed cells, trail,
+  // moves and cost; the planner gets moveGoal(g) (its problem: from the agent,
+  // on the belief; the default resets it) and the run plans again, or is
+  // Reached at once if the agent stands on g. The goal move's search is one
+  // more search in result().
+  bool setGoal(Point g);
+  // The agent is picked up and put on s ("kidnapped robot"). Refused (false,
+  // nothing changes) if s is outside or blocked in the true world. The agent
+  // keeps its belief and the planner its state: moveStart(s), sensing around
+  // s (cellsChanged), then replan() (LPA*/D* Lite repair, the others search
+  // again, RTAA*/LRTA* keep their learned h). A new trajectory begins, also
+  // when s == agent(): start() = s, trail() = {s}, moves and cost restart at 0.
+  bool relocateAgent(Point s);
+
   const Grid& belief() const { return belief_; }
   // Cells the agent has sensed at least once (for dimming unknown cells).
   bool sensed(Cell c) const { return sensed_[static_cast<size_t>(c)] != 0; }
@@ -110,6 +130,9 @@ class Navigator {
   void beginReplan();
   // Takes the finished search's outcome: a plan to follow, or Unreachable.
   void finishPlanning();
+  // The agent stands on the goal after a goal move or relocation: the planner
+  // finishes its (trivial) search and the run is Reached.
+  void reachedWithoutMoving();
   void moveOnce();
   // One unit of work; a whole search at once if wholeSearch.
   void advance(bool wholeSearch);
@@ -131,4 +154,11 @@ class Navigator {
   double planningMillis_ = 0.0;
 };
 
+  // Planner counts from before the planner last reset them (moveGoal), so
+  // result() stays cumulative.
+  PlannerStats statsOffset_;
+  // Cells whose belief changed while the run was over, not yet told to the planner.
+  std::vector<Cell> untold_;
+  uint64_t legStartMoves_ = 0;   // moves_ at the start, the last goal move or relocation
+  uint64_t nextReachCheck_ = 0;  // moves since legStartMoves_ at which finishPlanning checks the belief
 }  // namespace replan
