@@ -83,7 +83,6 @@ class Navigator {
   // senses the cell.
   bool setTrueCell(Point p, bool blocked);
 
-  const Grid& trueWorld() const { return world_; }
   // --- moving the goal or the agent; also after the run ended ---------------
   // The goal moves to g. Refused (false, nothing changes) if g is outside or
   // blocked in the true world; g == goal() does nothing and returns true.
@@ -101,6 +100,7 @@ class Navigator {
   // when s == agent(): start() = s, trail() = {s}, moves and cost restart at 0.
   bool relocateAgent(Point s);
 
+  const Grid& trueWorld() const { return world_; }
   const Grid& belief() const { return belief_; }
   // Cells the agent has sensed at least once (for dimming unknown cells).
   bool sensed(Cell c) const { return sensed_[static_cast<size_t>(c)] != 0; }
@@ -128,11 +128,11 @@ class Navigator {
   bool goalReachableInBelief() const;
   // planner.replan(), then Planning (or straight on if the planner is done).
   void beginReplan();
-  // Takes the finished search's outcome: a plan to follow, or Unreachable.
-  void finishPlanning();
   // The agent stands on the goal after a goal move or relocation: the planner
   // finishes its (trivial) search and the run is Reached.
   void reachedWithoutMoving();
+  // Takes the finished search's outcome: a plan to follow, or Unreachable.
+  void finishPlanning();
   void moveOnce();
   // One unit of work; a whole search at once if wholeSearch.
   void advance(bool wholeSearch);
@@ -152,8 +152,6 @@ class Navigator {
   double cost_ = 0.0;
   uint64_t maxMoves_ = 0;
   double planningMillis_ = 0.0;
-};
-
   // Planner counts from before the planner last reset them (moveGoal), so
   // result() stays cumulative.
   PlannerStats statsOffset_;
@@ -161,4 +159,6 @@ class Navigator {
   std::vector<Cell> untold_;
   uint64_t legStartMoves_ = 0;   // moves_ at the start, the last goal move or relocation
   uint64_t nextReachCheck_ = 0;  // moves since legStartMoves_ at which finishPlanning checks the belief
+};
+
 }  // namespace replan
