@@ -115,6 +115,19 @@ class BestFirstPlanner : public Planner {
     return touched(p) ? static_cast<uint8_t>(nodes_[static_cast<size_t>(p)].meta & kPublicFlags) : 0;
   }
 
+  void allCellFlags(std::span<uint8_t> out) const override {
+    if (problem_.grid == nullptr || out.size() != static_cast<size_t>(width_) * static_cast<size_t>(height_))
+      return Planner::allCellFlags(out);
+    for (int y = 0; y < height_; ++y) {
+      const Node* row = nodes_.data() + padded(0, y);
+      uint8_t* dst = out.data() + static_cast<size_t>(y) * static_cast<size_t>(width_);
+      for (int x = 0; x < width_; ++x) {
+        const uint32_t meta = row[x].meta;
+        dst[x] = (meta & ~0xFFu) == sidTag_ ? static_cast<uint8_t>(meta & kPublicFlags) : 0;
+      }
+    }
+  }
+
   void cellsChanged(std::span<const Cell> cells) override {
     if (problem_.grid == nullptr) return;
     const Grid& g = *problem_.grid;

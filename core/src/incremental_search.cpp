@@ -353,6 +353,22 @@ uint8_t IncrementalPlanner<Policy>::cellFlags(Cell c) const {
 }
 
 template <class Policy>
+void IncrementalPlanner<Policy>::allCellFlags(std::span<uint8_t> out) const {
+  if (status_ == Status::Idle || problem_.grid == nullptr ||
+      out.size() != static_cast<size_t>(width_) * static_cast<size_t>(height_))
+    return Planner::allCellFlags(out);
+  for (int y = 0; y < height_; ++y) {
+    uint8_t* dst = out.data() + static_cast<size_t>(y) * static_cast<size_t>(width_);
+    for (uint32_t x = 0, p = padded(0, y); x < static_cast<uint32_t>(width_); ++x, ++p) {
+      uint8_t flags = flags_[p] & kFlagMask;
+      if (open_.contains(p)) flags |= kOpen;
+      if (!(g_[p] == rhs_[p])) flags |= kInconsistent;
+      dst[x] = flags;
+    }
+  }
+}
+
+template <class Policy>
 void IncrementalPlanner<Policy>::moveStart(Point s) {
   if (status_ == Status::Idle || problem_.grid == nullptr) return Planner::moveStart(s);
   requireInside(*problem_.grid, s, "start");

@@ -100,6 +100,7 @@ class IncrementalPlanner final : public Planner {
   }
   CellView cellView(Cell c) const override;
   uint8_t cellFlags(Cell c) const override;
+  void allCellFlags(std::span<uint8_t> out) const override;
 
   void moveStart(Point s) override;
   void cellsChanged(std::span<const Cell> cells) override;

@@ -51,6 +51,10 @@ void Planner::reset(const Problem& problem) {
 
 void Planner::replan() { startSearch(); }
 
+void Planner::allCellFlags(std::span<uint8_t> out) const {
+  for (size_t c = 0; c < out.size(); ++c) out[c] = cellFlags(static_cast<Cell>(c));
+}
+
 void Planner::moveGoal(Point g) {
   Problem p = problem_;
   p.goal = g;

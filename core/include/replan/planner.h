@@ -141,6 +141,10 @@ class Planner {
   // cellView(c).flags without computing the values: what a renderer needs for
   // every cell of a large grid every frame.
   virtual uint8_t cellFlags(Cell c) const { return cellView(c).flags; }
+  // cellFlags of every cell of the planner's grid into out (out.size() must
+  // be its cellCount; all zero before the first reset). One call per frame
+  // instead of one per cell.
+  virtual void allCellFlags(std::span<uint8_t> out) const;
 
   // --- dynamic use (Navigator, GUI edits) ---------------------------------
   // The agent now stands at s. Planners searching from the start use it for
