@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "replan/grid.h"
@@ -104,6 +105,7 @@ class Navigator {
   const Grid& belief() const { return belief_; }
   // Cells the agent has sensed at least once (for dimming unknown cells).
   bool sensed(Cell c) const { return sensed_[static_cast<size_t>(c)] != 0; }
+  std::span<const uint8_t> sensedMask() const { return sensed_; }  // one byte per cell, nonzero = sensed
   Point agent() const { return agent_; }
   Point start() const { return start_; }
   Point goal() const { return goal_; }
