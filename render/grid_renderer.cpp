@@ -6,6 +6,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 #include "replan/render/draw.h"
@@ -80,6 +81,10 @@ GridRenderer& GridRenderer::operator=(GridRenderer&& o) noexcept {
     texH_ = o.texH_;
     colors_ = std::move(o.colors_);
     uploaded_ = std::move(o.uploaded_);
+    flags_ = std::move(o.flags_);
+    colorKey_ = o.colorKey_;
+    uploads_ = o.uploads_;
+    o.colorKey_ = {};
     o.texture_ = 0;
     o.texW_ = o.texH_ = 0;
   }
@@ -94,9 +99,66 @@ void GridRenderer::releaseTexture() {
   texture_ = 0;
   texW_ = texH_ = 0;
   uploaded_.clear();
+  colorKey_ = {};
 }
 
+// Cells show the true world; the agent's view of a cell is "known" when it
+// has sensed it and its belief agrees with the world. Unknown cells are dimmed.
+void GridRenderer::recolor(const GridScene& scene, const Theme& th, bool dim, bool beliefOk, bool mask, bool usePlanner,
+                           bool tintUpdated) {
+  const Grid& world = *scene.world;
+  const int n = world.cellCount();
+  colors_.resize(static_cast<size_t>(n));
+  flags_.assign(usePlanner ? static_cast<size_t>(n) : 0, 0);
+  if (usePlanner) scene.planner->allCellFlags(flags_);
+  // colour = table[blocked | known << 1 | flag state << 2], flag state 0 none,
+  // 1 closed, 2 open, 3 inconsistent (the strongest wins): a branch-free loop
+  // over a million cells.
+  ImU32 table[16];
+  const ImU32 byState[4] = {th.freeCell, th.closed, th.open, th.inconsistent};
+  for (int fs = 0; fs < 4; ++fs) {
+    table[fs << 2 | 0] = fs ? mixColor(byState[fs], th.unknownFree, 0.4f) : th.unknownFree;
+    table[fs << 2 | 2] = byState[fs];
+    table[fs << 2 | 1] = th.unknownBlocked;
+    table[fs << 2 | 3] = th.blockedCell;
+  }
+  uint8_t stateOf[8];
+  for (int f = 0; f < 8; ++f) stateOf[f] = (f & kInconsistent) ? 3 : (f & kOpen) ? 2 : (f & kClosed) ? 1 : 0;
+  const uint8_t* blockedBits = world.blockedBits().data();
+  const uint8_t* beliefBits = dim && beliefOk ? scene.belief->blockedBits().data() : nullptr;
+  const uint8_t* sensedBits = dim && mask ? scene.sensedMask.data() : nullptr;
+  const bool sensedFn = dim && !mask && scene.sensed;
+  const uint8_t* flagBits = usePlanner ? flags_.data() : nullptr;
+  for (Cell c = 0; c < n; ++c) {
+    const size_t i = static_cast<size_t>(c);
+    const unsigned blocked = blockedBits[i] != 0;
+    unsigned known = 1;
+    if (sensedBits) known = sensedBits[i] != 0;
+    else if (sensedFn) known = scene.sensed(c) ? 1 : 0;
+    if (beliefBits) known &= static_cast<unsigned>((beliefBits[i] != 0) == (blocked != 0));
+    const unsigned state = flagBits ? stateOf[flagBits[i] & 7] : 0;
+    colors_[i] = table[blocked | known << 1 | state << 2];
+  }
+  if (tintUpdated)
+    for (Cell c : scene.updated)
+      if (c >= 0 && c < n) colors_[static_cast<size_t>(c)] = mixColor(colors_[static_cast<size_t>(c)], th.updated, 0.6f);
+}
+
+// Sends colors_ to the texture: all of it for a new size, else only the band
+// of rows that differ from what the texture holds.
 void GridRenderer::upload(int w, int h) {
+  const bool fresh = !texture_ || w != texW_ || h != texH_ || uploaded_.size() != colors_.size();
+  int first = 0, last = h - 1;
+  if (!fresh) {
+    const size_t rowBytes = static_cast<size_t>(w) * sizeof(uint32_t);
+    auto rowDiffers = [&](int y) {
+      const size_t at = static_cast<size_t>(y) * static_cast<size_t>(w);
+      return std::memcmp(colors_.data() + at, uploaded_.data() + at, rowBytes) != 0;
+    };
+    while (first < h && !rowDiffers(first)) ++first;
+    if (first == h) return;  // nothing changed
+    while (last > first && !rowDiffers(last)) --last;
+  }
   GLint previous = 0;
   glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
   if (!texture_) {
@@ -107,7 +169,8 @@ void GridRenderer::upload(int w, int h) {
   glBindTexture(GL_TEXTURE_2D, texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  if (w != texW_ || h != texH_) {
+  const size_t at = static_cast<size_t>(first) * static_cast<size_t>(w);
+  if (fresh) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -115,11 +178,15 @@ void GridRenderer::upload(int w, int h) {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, colors_.data());
     texW_ = w;
     texH_ = h;
+    uploaded_ = colors_;
   } else {
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, colors_.data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, first, w, last - first + 1, GL_RGBA, GL_UNSIGNED_BYTE, colors_.data() + at);
+    std::copy(colors_.begin() + static_cast<std::ptrdiff_t>(at),
+              colors_.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(last + 1) * static_cast<size_t>(w)),
+              uploaded_.begin() + static_cast<std::ptrdiff_t>(at));
   }
   glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
-  uploaded_ = colors_;
+  ++uploads_;
 }
 
 void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene& scene, const GridTransform& xf,
@@ -131,37 +198,23 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
   const float cs = xf.cellSize;
   const bool usePlanner = plannerMatches(scene);
   const bool beliefOk = scene.belief && scene.belief->width() == w && scene.belief->height() == h;
-  const bool dim = st.dimUnknown && (static_cast<bool>(scene.sensed) || beliefOk);
   const bool tintUpdated = st.showUpdated && cs < 4.0f;
 
-  // Cells show the true world; the agent's view of a cell is "known" when it
-  // has sensed it and its belief agrees with the world. Unknown cells are dimmed.
-  auto knownAt = [&](Cell c) {
-    if (!dim) return true;
-    if (scene.sensed && !scene.sensed(c)) return false;
-    return !beliefOk || scene.belief->blocked(c) == world.blocked(c);
-  };
+  const bool mask = scene.sensedMask.size() == static_cast<size_t>(n);
+  const bool anySensed = mask || static_cast<bool>(scene.sensed);
+  const bool dim = st.dimUnknown && (anySensed || beliefOk);
 
   // --- cell colours -> texture -------------------------------------------------
-  colors_.resize(static_cast<size_t>(n));
-  for (Cell c = 0; c < n; ++c) {
-    const bool known = knownAt(c);
-    const bool blocked = world.blocked(c);
-    ImU32 col = blocked ? (known ? th.blockedCell : th.unknownBlocked) : (known ? th.freeCell : th.unknownFree);
-    if (!blocked && usePlanner) {
-      const uint8_t f = scene.planner->cellFlags(c);
-      ImU32 flagCol = 0;
-      if (f & kInconsistent) flagCol = th.inconsistent;
-      else if (f & kOpen) flagCol = th.open;
-      else if (f & kClosed) flagCol = th.closed;
-      if (flagCol) col = known ? flagCol : mixColor(flagCol, th.unknownFree, 0.4f);
-    }
-    colors_[static_cast<size_t>(c)] = col;
+  // Skipped when the client promises nothing changed (scene.revision) and the
+  // style draws the same colours: a big grid then costs nothing per frame.
+  const ColorKey key{scene.revision, scene.world, scene.belief, usePlanner ? scene.planner : nullptr,
+                     w, h, dim, tintUpdated, th.freeCell, th.blockedCell, th.unknownFree, th.unknownBlocked,
+                     th.open, th.closed, th.inconsistent, th.updated};
+  if (scene.revision == 0 || !(key == colorKey_) || colors_.size() != static_cast<size_t>(n)) {
+    colorKey_ = key;
+    recolor(scene, th, dim, beliefOk, mask, usePlanner, tintUpdated);
+    upload(w, h);
   }
-  if (tintUpdated)
-    for (Cell c : scene.updated)
-      if (c >= 0 && c < n) colors_[static_cast<size_t>(c)] = mixColor(colors_[static_cast<size_t>(c)], th.updated, 0.6f);
-  if (w != texW_ || h != texH_ || colors_ != uploaded_) upload(w, h);
 
   Rect clip = clipIn;
   dl->PushClipRect(clip.min, clip.max, true);

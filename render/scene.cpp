@@ -1,9 +1,15 @@
 #include "replan/render/scene.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 
 namespace replan::render {
+
+uint64_t nextSceneRevision() {
+  static std::atomic<uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
 
 std::string formatValue(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -23,7 +29,9 @@ std::string describeCell(const GridScene& scene, Point p) {
   std::string s = "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")";
   if (!scene.world || !scene.world->inBounds(p)) return s;
   const Cell c = scene.world->index(p);
-  const bool sensed = !scene.sensed || scene.sensed(c);
+  const bool useMask = scene.sensedMask.size() == static_cast<size_t>(scene.world->cellCount());
+  const bool sensed = useMask ? scene.sensedMask[static_cast<size_t>(c)] != 0
+                                                 : !scene.sensed || scene.sensed(c);
   s += scene.world->blocked(c) ? " blocked" : " free";
   if (!sensed) s += " (not sensed)";
   else if (scene.belief && scene.belief->inBounds(p) && scene.belief->blocked(c) != scene.world->blocked(c))

@@ -202,6 +202,61 @@ TEST_CASE("the grid texture shows in the frame, one texel per cell", "[render]")
   CHECK(at({xf.cellMax({4, 7}).x, xf.cellMin({4, 7}).y}) == st.theme.freeCell);
 }
 
+TEST_CASE("an unchanged revision skips the recolour; changed rows reach the texture", "[render]") {
+  headless::OffscreenContext gl(100, 100);
+  Grid world(10, 10);
+  GridScene scene;
+  scene.world = &world;
+  scene.revision = nextSceneRevision();
+  DrawStyle st;
+  st.showGridLines = false;
+  GridRenderer r;
+  const Rect area{{0, 0}, {100, 100}};
+  const GridTransform xf = GridTransform::fit(area, 10, 10);
+  auto draw = [&](GridRenderer& renderer) -> const std::vector<uint8_t>& {
+    ImDrawList* dl = gl.beginFrame();
+    renderer.drawGrid(dl, area, scene, xf, st);
+    return gl.endFrame(st.theme.background);
+  };
+  auto at = [](const std::vector<uint8_t>& px, ImVec2 p) {
+    const size_t i = (static_cast<size_t>(p.y) * 100 + static_cast<size_t>(p.x)) * 4;
+    return IM_COL32(px[i], px[i + 1], px[i + 2], px[i + 3]);
+  };
+  draw(r);
+  REQUIRE(r.uploads() == 1);
+  draw(r);
+  CHECK(r.uploads() == 1);  // same revision: nothing recoloured or sent
+
+  // The client broke its promise: the stale colours stay (that is the contract).
+  world.setBlocked(Point{4, 7}, true);
+  CHECK(at(draw(r), xf.cellCenter({4, 7})) == st.theme.freeCell);
+  // A new revision: only rows 7..7 change, and the frame shows them.
+  scene.revision = nextSceneRevision();
+  const std::vector<uint8_t> after = draw(r);
+  CHECK(r.uploads() == 2);
+  CHECK(at(after, xf.cellCenter({4, 7})) == st.theme.blockedCell);
+  // Pixel for pixel what a fresh renderer draws.
+  GridRenderer fresh;
+  CHECK(draw(fresh) == after);
+  // A new revision with the same colours sends nothing.
+  scene.revision = nextSceneRevision();
+  draw(r);
+  CHECK(r.uploads() == 2);
+  // Revision 0 always recolours: a change shows at once.
+  scene.revision = 0;
+  world.setBlocked(Point{0, 0}, true);
+  world.setBlocked(Point{9, 9}, true);
+  const std::vector<uint8_t> zero = draw(r);
+  CHECK(at(zero, xf.cellCenter({0, 0})) == st.theme.blockedCell);
+  CHECK(at(zero, xf.cellCenter({9, 9})) == st.theme.blockedCell);
+  CHECK(r.uploads() == 3);
+  // A theme change recolours even under the same revision.
+  scene.revision = nextSceneRevision();
+  draw(r);
+  st.theme = Theme::light();
+  CHECK(at(draw(r), xf.cellCenter({5, 5})) == st.theme.freeCell);
+}
+
 TEST_CASE("PNG encode / decode round trip, opaque and with alpha", "[render][png]") {
   const int w = 37, h = 23;
   std::vector<uint8_t> px(static_cast<size_t>(w) * h * 4);

@@ -63,15 +63,34 @@ class GridRenderer {
 
   // The per-cell colours of the last drawGrid (RGBA, row-major), for tests.
   const std::vector<uint32_t>& cellColors() const { return colors_; }
+  // How many times the texture was (partly) re-sent; unchanged frames send nothing.
+  uint64_t uploads() const { return uploads_; }
   void releaseTexture();  // frees the GL texture now (a context must be current)
 
  private:
+  // Everything the cell colours depend on besides the scene's contents.
+  struct ColorKey {
+    uint64_t revision = 0;
+    const void* world = nullptr;
+    const void* belief = nullptr;
+    const void* planner = nullptr;
+    int w = 0, h = 0;
+    bool dim = false, tintUpdated = false;
+    ImU32 freeCell = 0, blockedCell = 0, unknownFree = 0, unknownBlocked = 0, open = 0, closed = 0, inconsistent = 0,
+          updated = 0;
+    friend bool operator==(const ColorKey&, const ColorKey&) = default;
+  };
+  void recolor(const GridScene& scene, const Theme& theme, bool dim, bool beliefOk, bool mask, bool usePlanner,
+               bool tintUpdated);
   void upload(int w, int h);
 
   unsigned texture_ = 0;
   int texW_ = 0, texH_ = 0;
   std::vector<uint32_t> colors_;
   std::vector<uint32_t> uploaded_;
+  std::vector<uint8_t> flags_;  // the planner's cell flags, scratch for recolor
+  ColorKey colorKey_;
+  uint64_t uploads_ = 0;
 };
 
 struct PaneResult {

@@ -26,6 +26,7 @@ struct GridScene {
   const Grid* world = nullptr;   // required: the true world (free / blocked)
   const Grid* belief = nullptr;  // optional: the agent's knowledge (same size as world)
   std::function<bool(Cell)> sensed;  // optional: has the agent sensed cell c? unset = all sensed
+  std::span<const uint8_t> sensedMask;  // optional, faster than `sensed`: one byte per cell, nonzero = sensed
   const Planner* planner = nullptr;  // optional: open/closed/inconsistent colours, cell numbers, rhs
 
   std::optional<Point> start;
@@ -35,10 +36,19 @@ struct GridScene {
   std::span<const Cell> plan;     // the path being followed (from the agent on)
   std::span<const Cell> updated;  // cells touched by the last step (events), highlighted
 
+  // Nonzero: the client's promise that the cell colours' inputs (world,
+  // belief, sensed cells, planner state, updated cells) are unchanged while
+  // this number is, so the renderer may skip recolouring a big grid. 0 = no
+  // promise: recolour every frame. Unique across runs (see nextSceneRevision).
+  uint64_t revision = 0;
+
   std::string title;              // pane title, e.g. the planner's display name
   std::string status;             // short status after the counters, e.g. "searching", "reached"
   std::optional<Counters> counters;  // shown in the pane's title bar when set
 };
+
+// A fresh nonzero revision number, never returned twice in a process.
+uint64_t nextSceneRevision();
 
 // Formats a planner value the way cells and tooltips print it:
 // "inf" for infinity, integers without decimals, otherwise one decimal.
