@@ -19,7 +19,6 @@ namespace replan::ui {
 namespace {
 // Stepping stops for the frame after this much work, so a big run stays
 // responsive: it continues on the next frame.
-constexpr double kStepBudgetMillis = 12.0;
 // Narrate step by step only while a frame takes a few steps; beyond that the
 // log would scroll faster than anyone can read.
 constexpr int kNarrateMaxSteps = 20;
@@ -162,6 +161,7 @@ void App::tick(float dt) {
 
 void App::advance(int steps, bool narrate) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double budget = stepBudgetMillis();
   const Granularity g = runToEnd_ ? Granularity::Move : granularity_;
   for (auto& p : panes_) p->run.setNarrate(narrate);
   for (int i = 0; i < steps; ++i) {
@@ -171,18 +171,26 @@ void App::advance(int steps, bool narrate) {
     }
     if (allDone()) break;
     if ((i & 7) == 7 &&
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() > kStepBudgetMillis) {
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() > budget) {
       stepCredit_ = 0.0;  // drop what did not fit; the slider asks for more than the machine gives
       break;
     }
   }
+  lastStepMillis_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (recording_) captureRecordingFrame();
+}
+
+double App::stepBudgetMillis() const {
+  // A 60 Hz frame minus what the rest of the UI took lately, minus a few
+  // milliseconds for the host to render and swap; never starve the run.
+  return std::clamp(kFrameMillis - kHostMillis - uiMillis_, kMinStepMillis, kMaxStepMillis);
 }
 
 // --- editing ----------------------------------------------------------------
 
 void App::markEdited() {
   doc_.dirty = true;
+  doc_.touch();
   ++editSerial_;
 }
 
@@ -549,7 +557,8 @@ render::GridScene App::sceneFor(const Pane& p) const {
   if (nav) {
     s.world = &nav->trueWorld();
     s.belief = &nav->belief();
-    if (!nav->options().knownWorld) s.sensed = [nav](Cell c) { return nav->sensed(c); };
+    if (!nav->options().knownWorld) s.sensedMask = nav->sensedMask();
+    s.revision = p.run.revision();
     s.planner = &nav->planner();
     s.start = nav->start();
     s.goal = nav->goal();
@@ -561,6 +570,7 @@ render::GridScene App::sceneFor(const Pane& p) const {
     s.counters = render::Counters{r.expanded, r.searches, r.moves, r.cost};
   } else {
     s.world = &doc_.grid;
+    s.revision = doc_.revision;
     s.start = doc_.start;
     s.goal = doc_.goal;
   }

@@ -42,6 +42,9 @@ std::vector<render::Rect> layoutPanesFor(const render::Rect& area, int count, in
 class App {
  public:
   static constexpr double kAutosaveSeconds = 30.0;  // while there are unsaved changes
+  // Per-frame time for stepping a playing run: what is left of a 60 Hz frame.
+  static constexpr double kFrameMillis = 1000.0 / 60.0, kHostMillis = 3.0;
+  static constexpr double kMinStepMillis = 2.0, kMaxStepMillis = 12.0;
 
   explicit App(AppOptions options);
   ~App();
@@ -102,11 +105,18 @@ class App {
   // Where pane i's grid was drawn in the last frame (screen pixels).
   const render::GridTransform& paneTransform(int i) const { return panes_[static_cast<size_t>(i)]->xf; }
   const render::Rect& paneGridArea(int i) const { return panes_[static_cast<size_t>(i)]->gridArea; }
+  // What pane i draws now, and its renderer (cell colours of the last frame).
+  render::GridScene paneScene(int i) const { return sceneFor(*panes_[static_cast<size_t>(i)]); }
+  const render::GridRenderer& paneRenderer(int i) const { return panes_[static_cast<size_t>(i)]->renderer; }
   const render::ViewState& view() const { return view_; }
   int selectedPane() const { return selected_; }
   const std::string& message() const { return message_; }
   bool summaryVisible() const { return showSummary_; }
   int framesRecorded() const { return recordFrame_; }
+  // Timing of the last frame(): all of it, and the part spent stepping runs.
+  double lastFrameMillis() const { return lastFrameMillis_; }
+  double lastStepMillis() const { return lastStepMillis_; }
+  double stepBudgetMillis() const;
   bool autosaveOffered() const { return offerAutosave_; }
   // The answer to "restore the unsaved map of the last session?".
   void answerAutosave(bool restore);
@@ -185,6 +195,8 @@ class App {
   bool playing_ = false;
   bool runToEnd_ = false;
   double stepCredit_ = 0.0;
+  double lastFrameMillis_ = 0.0, lastStepMillis_ = 0.0;
+  double uiMillis_ = 0.0;  // smoothed non-stepping part of frame()
   Granularity granularity_ = Granularity::Expansion;
   Tool tool_ = Tool::Wall;
 

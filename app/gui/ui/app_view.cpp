@@ -47,9 +47,11 @@ std::vector<render::Rect> layoutPanesFor(const render::Rect& area, int count, in
 }
 
 void App::frame() {
+  const auto t0 = std::chrono::steady_clock::now();
   ImGuiIO& io = ImGui::GetIO();
   applyStyle();
   handleShortcuts();
+  lastStepMillis_ = 0.0;
   tick(io.DeltaTime);
 
   drawMenuBar();
@@ -64,6 +66,9 @@ void App::frame() {
   drawDialogs();
   drawHelp();
   drawSummary();
+  lastFrameMillis_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // Smoothed, so one slow frame (a file dialog) does not stall the run.
+  uiMillis_ += 0.2 * (std::max(0.0, lastFrameMillis_ - lastStepMillis_) - uiMillis_);
 
   if (options_.persist && doc_.dirty && editSerial_ != autosavedSerial_ &&
       std::chrono::duration<double>(std::chrono::steady_clock::now() - lastAutosave_).count() > kAutosaveSeconds) {

@@ -6,12 +6,16 @@
 
 #include "replan/generators.h"
 #include "replan/map_io.h"
+#include "replan/render/scene.h"
 
 namespace replan::ui {
 
 Document::Document() : grid(roomsWithDoors(40, 28, 42)), start{1, 1}, goal{38, 26} {
   placeEndpoints(grid, start, goal);
+  touch();
 }
+
+void Document::touch() { revision = render::nextSceneRevision(); }
 
 std::string Document::displayName() const {
   return path.empty() ? std::string("untitled") : std::filesystem::path(path).filename().string();

@@ -5,6 +5,7 @@
 // its first problem when there is no sidecar, and never written.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -21,7 +22,11 @@ struct Document {
   std::string path;  // empty = not saved yet
   bool dirty = false;
   EditHistory history;
+  // Changes with every change of `grid` (call touch()); a new Document has a
+  // fresh one. The editor's pane uses it to skip redrawing an unchanged map.
+  uint64_t revision = 0;
 
+  void touch();
   std::string displayName() const;  // file name or "untitled"
 };
 

@@ -84,7 +84,10 @@ bool RunController::start(const Grid& world, Point start, Point goal) {
   return true;
 }
 
+void RunController::touch() { revision_ = render::nextSceneRevision(); }
+
 void RunController::stop() {
+  touch();
   nav_.reset();
   planner_.reset();
   failed_ = false;
@@ -121,6 +124,7 @@ void RunController::step(Granularity g) {
 }
 
 void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
+  touch();
   if (!nav_) return;
   const std::vector<Event> events = planner_->takeEvents();
   for (const Event& e : events) {
@@ -245,6 +249,7 @@ bool RunController::wouldRefuse(Point p) const {
 
 void RunController::setTrueCell(Point p, bool blocked) {
   if (!nav_) return;
+  touch();
   try {
     nav_->setTrueCell(p, blocked);
   } catch (const std::exception& e) {

@@ -60,7 +60,10 @@ class RunController {
   void step(Granularity g);
   // Clears the "updated" highlight (cells touched by the steps since); the app
   // calls it before every step, so a fast run highlights only its last step.
-  void beginTick() { updated_.clear(); }
+  void beginTick() {
+    updated_.clear();
+    touch();
+  }
   void setNarrate(bool on) { narrate_ = on; }
 
   // True if blocking p would hit the agent's cell or the goal (refused by the navigator).
@@ -80,9 +83,13 @@ class RunController {
   StepKind lastStep() const { return lastStep_; }
   const std::vector<float>& expansionsPerSearch() const { return perSearch_; }
   uint64_t stepsTaken() const { return steps_; }
+  // Changes whenever what the pane draws from this run may have changed
+  // (render::GridScene::revision).
+  uint64_t revision() const { return revision_; }
 
  private:
   void afterStep(uint64_t movesBefore, NavPhase phaseBefore);
+  void touch();
   void narrateEvents(const std::vector<Event>& events);
   std::string cellText(Cell c) const;
 
@@ -100,6 +107,7 @@ class RunController {
   StepKind lastStep_ = StepKind::SearchStarted;
   bool hasLastStep_ = false;
   uint64_t steps_ = 0;
+  uint64_t revision_ = 0;
 };
 
 std::string_view phaseName(NavPhase p);
