@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <imgui_internal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -92,6 +93,77 @@ TEST_CASE("dragging the goal moves it, and undo moves it back") {
   REQUIRE(h.app().document().grid.blockedCount() == 0);  // a move, not a stroke
   h.key('Z', true);
   REQUIRE(h.app().document().goal == Point{18, 10});
+}
+
+TEST_CASE("dragging the goal mid-run: the agent keeps its place and knowledge and heads for the new goal") {
+  Harness h;
+  emptyGrid(h, 20, 12, {1, 5}, {18, 5});
+  h.app().setPanePlanner(0, "forward-astar");
+  h.app().setKnownWorld(false);
+  h.moveTo(h.cellCenter({0, 0}));
+  for (int i = 0; i < 3; ++i) h.key('M');
+  const Navigator* nav = h.app().pane(0).navigator();
+  REQUIRE(nav);
+  REQUIRE(nav->moves() == 3);
+  const Point agent = nav->agent();
+  const size_t trail = nav->trail().size();
+  const uint64_t searches = h.app().pane(0).result().searches;
+
+  h.drag({18, 5}, {10, 10});
+  REQUIRE(h.app().document().goal == Point{10, 10});
+  REQUIRE(h.app().pane(0).navigator() == nav);  // the same run, not a new one
+  REQUIRE(nav->goal() == Point{10, 10});
+  REQUIRE(nav->agent() == agent);
+  REQUIRE(nav->trail().size() == trail);
+  REQUIRE(nav->moves() == 3);
+  REQUIRE(h.app().pane(0).result().searches == searches + 1);
+
+  h.app().setSpeed(1e6f);
+  h.key(key::End);
+  for (int i = 0; i < 200 && h.app().playing(); ++i) h.frame();
+  REQUIRE(nav->phase() == NavPhase::Reached);
+  REQUIRE(nav->agent() == Point{10, 10});
+
+  h.key('Z', true);  // undo: the goal goes back, the finished run continues toward it
+  REQUIRE(h.app().document().goal == Point{18, 5});
+  REQUIRE(nav->goal() == Point{18, 5});
+  REQUIRE(!nav->done());
+  h.key(key::End);
+  for (int i = 0; i < 200 && h.app().playing(); ++i) h.frame();
+  REQUIRE(nav->phase() == NavPhase::Reached);
+  REQUIRE(nav->agent() == Point{18, 5});
+}
+
+TEST_CASE("dragging the start mid-run puts the agent there; D* Lite repairs, keeping its search") {
+  Harness h;
+  emptyGrid(h, 20, 12, {1, 5}, {18, 5});
+  h.app().setPanePlanner(0, "dstar-lite");
+  h.app().setKnownWorld(true);
+  h.moveTo(h.cellCenter({0, 0}));
+  for (int i = 0; i < 2; ++i) h.key('M');
+  const Navigator* nav = h.app().pane(0).navigator();
+  REQUIRE(nav);
+  REQUIRE(nav->moves() == 2);
+  const uint64_t searches = h.app().pane(0).result().searches;
+  const uint64_t expanded = h.app().pane(0).result().expanded;
+
+  h.drag({1, 5}, {4, 10});
+  REQUIRE(h.app().document().start == Point{4, 10});
+  REQUIRE(h.app().pane(0).navigator() == nav);
+  REQUIRE(nav->agent() == Point{4, 10});
+  REQUIRE(nav->start() == Point{4, 10});
+  REQUIRE(nav->trail().size() == 1);  // a new trajectory from the new start
+  REQUIRE(nav->moves() == 0);
+  REQUIRE(h.app().pane(0).result().searches == searches + 1);
+  REQUIRE(h.app().pane(0).result().expanded >= expanded);  // cumulative
+  const auto& log = h.app().pane(0).log();
+  REQUIRE(std::any_of(log.begin(), log.end(), [](const std::string& l) { return l.find("repairs") != std::string::npos; }));
+
+  h.app().setSpeed(1e6f);
+  h.key(key::End);
+  for (int i = 0; i < 200 && h.app().playing(); ++i) h.frame();
+  REQUIRE(nav->phase() == NavPhase::Reached);
+  REQUIRE(h.app().pane(0).result().cost == Approx(14 + 5 * (std::sqrt(2.0) - 1)));  // octile (4,10) -> (18,5): no detour
 }
 
 TEST_CASE("the wheel zooms around the cursor, F fits the grid again") {

@@ -94,11 +94,6 @@ void App::startRuns() {
   if (recording_) captureRecordingFrame();
 }
 
-void App::restartRunsIfActive() {
-  if (!anyActive()) return;
-  startRuns();
-}
-
 void App::play() {
   if (!anyActive() || allDone()) startRuns();
   playing_ = !allDone();
@@ -260,11 +255,28 @@ void App::moveEndpoint(bool isStart, Point to) {
   doc_.history.push(e);
   target = to;
   markEdited();
-  const bool wasPlaying = playing();
-  restartRunsIfActive();  // the Navigator follows one start/goal pair: a moved endpoint is a new run
-  if (wasPlaying) play();
+  const bool active = anyActive();
+  endpointsMoved(isStart, !isStart);
   setMessage(std::string(isStart ? "start" : "goal") + " moved to " + pointText(to) +
-             (anyActive() ? "; the run restarts" : ""));
+             (!active   ? ""
+              : isStart ? "; the agent is put there and the runs go on from it"
+                        : "; the runs go on toward it"));
+}
+
+void App::endpointsMoved(bool startMoved, bool goalMoved) {
+  bool anyRefused = false;
+  for (auto& p : panes_) {
+    if (!p->run.active() || p->run.failed()) continue;
+    bool ok = true;
+    if (goalMoved) ok = p->run.moveGoal(doc_.goal) && ok;
+    if (startMoved) ok = p->run.relocateAgent(doc_.start) && ok;
+    if (!ok) {
+      p->run.start(doc_.grid, doc_.start, doc_.goal);  // what the run cannot follow starts over
+      anyRefused = true;
+    }
+  }
+  if (anyRefused) noteAll("a run could not follow the moved start/goal and starts over");
+  showSummary_ = false;
 }
 
 void App::applyHistory(const Edit& e, EditSide side) {
@@ -302,9 +314,9 @@ void App::applyHistory(const Edit& e, EditSide side) {
   }
   markEdited();
   if (endpointMoved) {
-    const bool wasPlaying = playing();
-    restartRunsIfActive();
-    if (wasPlaying) play();
+    const bool startMoved = e.startAfter.has_value() || e.startBefore.has_value();
+    const bool goalMoved = e.goalAfter.has_value() || e.goalBefore.has_value();
+    endpointsMoved(startMoved, goalMoved);
   }
   std::string line = std::string(after ? "redo " : "undo ") + e.label;
   if (skipped) line += " (" + std::to_string(skipped) + " cells kept free: the agent or goal is there)";

@@ -133,7 +133,6 @@ class App {
 
   // app.cpp: runs, edits, files
   void startRuns();
-  void restartRunsIfActive();
   bool anyActive() const;
   bool allDone() const;
   void tick(float dt);
@@ -144,6 +143,8 @@ class App {
   void paintLine(Point from, Point to, bool blocked);
   void endStroke();
   void moveEndpoint(bool isStart, Point to);
+  // Tells the active runs that doc_'s start and/or goal moved (mid-run).
+  void endpointsMoved(bool startMoved, bool goalMoved);
   void applyHistory(const Edit& e, EditSide side);
   void replaceGrid(Grid g, Point start, Point goal, const std::string& label);
   void noteAll(const std::string& line);

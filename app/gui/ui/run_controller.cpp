@@ -243,6 +243,49 @@ void RunController::note(std::string line) {
   while (log_.size() > kMaxLogLines) log_.pop_front();
 }
 
+bool RunController::moveGoal(Point g) {
+  if (!nav_ || failed_) return false;
+  const NavPhase phase = nav_->phase();
+  bool ok = false;
+  try {
+    ok = nav_->setGoal(g);
+  } catch (const std::exception& e) {
+    failed_ = true;
+    error_ = e.what();
+    note("error: " + error_);
+  }
+  if (ok)
+    note("goal moved to " + cellText(nav_->trueWorld().index(g)) + ": " + displayName() +
+         " searches anew from the agent at " + cellText(nav_->trueWorld().index(nav_->agent())) +
+         ", keeping what it has sensed");
+  afterStep(nav_->moves(), phase);
+  return ok;
+}
+
+bool RunController::relocateAgent(Point s) {
+  if (!nav_ || failed_) return false;
+  const NavPhase phase = nav_->phase();
+  bool ok = false;
+  try {
+    ok = nav_->relocateAgent(s);
+  } catch (const std::exception& e) {
+    failed_ = true;
+    error_ = e.what();
+    note("error: " + error_);
+  }
+  if (ok) {
+    const PlannerInfo* i = info();
+    const bool learns = config_.plannerId == "rtaa" || config_.plannerId == "lrta";
+    const std::string how = planner_->incremental() ? " repairs its plan, keeping g and rhs"
+                            : learns                ? " searches again, keeping its learned h"
+                                                    : " searches again from there";
+    note("agent put on " + cellText(nav_->trueWorld().index(s)) + " (a new trajectory): " +
+         (i ? i->name : config_.plannerId) + how);
+  }
+  afterStep(nav_->moves() + 1, phase);  // a relocation is not a move
+  return ok;
+}
+
 bool RunController::wouldRefuse(Point p) const {
   return nav_ && (p == nav_->agent() || p == nav_->goal());
 }

@@ -70,6 +70,13 @@ class RunController {
   bool wouldRefuse(Point p) const;
   // Changes the run's true world (known world: the planner is told at once).
   void setTrueCell(Point p, bool blocked);
+  // The goal moved mid-run: the agent stays, keeps what it knows, and searches
+  // anew toward g (a finished run continues). False if the run refuses.
+  bool moveGoal(Point g);
+  // The start moved mid-run: the agent is put there and its trajectory begins
+  // again; D* Lite / LPA* repair, RTAA* / LRTA* keep their learned h, the
+  // others search again. False if the run refuses.
+  bool relocateAgent(Point s);
   void markWorldChanged() { lastStep_ = StepKind::WorldChanged; hasLastStep_ = true; }
 
   const Navigator* navigator() const { return nav_.get(); }
