@@ -182,7 +182,7 @@ int run(const Args& args) {
       std::cerr << "replan-cli render: " << p->info().id << ": change at line " << c.line << " refused ("
                 << c.cell.x << "," << c.cell.y << ": the agent's cell or the goal)\n";
     const NavigationResult r = p->navigator().result();
-    std::cerr << "replan-cli render: " << p->info().id << ": " << headless::phaseName(p->navigator().phase())
+    std::cerr << "replan-cli render: " << p->info().id << ": " << phaseName(p->navigator().phase())
               << ", " << r.moves << " moves, cost " << render::formatValue(r.cost) << ", " << r.expanded
               << " expansions, " << r.searches << " searches\n";
   }

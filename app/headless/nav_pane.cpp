@@ -4,17 +4,6 @@
 
 namespace replan::headless {
 
-std::string phaseName(NavPhase p) {
-  switch (p) {
-    case NavPhase::Planning: return "planning";
-    case NavPhase::Moving: return "moving";
-    case NavPhase::Reached: return "reached";
-    case NavPhase::Unreachable: return "unreachable";
-    case NavPhase::GaveUp: return "gave up";
-  }
-  return "";
-}
-
 NavPane::NavPane(const PlannerInfo& info, const Grid& world, Point start, Point goal, SearchOptions search,
                  NavigatorOptions options, std::vector<WorldChange> changes)
     : info_(info), planner_(info.make()), script_(std::move(changes)) {
@@ -78,7 +67,7 @@ render::GridScene NavPane::scene() {
   s.title = info_.name;
   const NavigationResult r = nav.result();
   s.counters = render::Counters{planner_->stats().expanded, planner_->stats().searches, nav.moves(), r.cost};
-  s.status = phaseName(nav.phase());
+  s.status = std::string(phaseName(nav.phase()));
   return s;
 }
 

@@ -53,6 +53,4 @@ class NavPane {
   std::vector<uint8_t> isUpdated_;
 };
 
-std::string phaseName(NavPhase p);
-
 }  // namespace replan::headless

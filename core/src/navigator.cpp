@@ -6,6 +6,17 @@
 
 namespace replan {
 
+std::string_view phaseName(NavPhase p) {
+  switch (p) {
+    case NavPhase::Planning: return "planning";
+    case NavPhase::Moving: return "moving";
+    case NavPhase::Reached: return "reached";
+    case NavPhase::Unreachable: return "unreachable";
+    case NavPhase::GaveUp: return "gave up";
+  }
+  return "?";
+}
+
 namespace {
 
 // Adds the wall time of its scope to a total in milliseconds.

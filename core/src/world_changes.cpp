@@ -110,7 +110,7 @@ bool readBoundedLine(std::istream& in, std::string& raw, const std::string& name
     if (ch == std::char_traits<char>::eof()) return any;
     if (ch == '\n') return true;
     if (ch < 0x20 && kSpaces.find(static_cast<char>(ch)) == std::string_view::npos) {
-      char byte[8];
+      char byte[16];  // room for any unsigned, so the compiler sees no truncation
       std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(ch));
       throw MapError(name, line, std::string("binary data (byte ") + byte + " at column " +
                                      std::to_string(raw.size() + 1) + "); not a text file");

@@ -38,17 +38,6 @@ NavigatorOptions RunConfig::navigatorOptions() const {
   return o;
 }
 
-std::string_view phaseName(NavPhase p) {
-  switch (p) {
-    case NavPhase::Planning: return "planning";
-    case NavPhase::Moving: return "moving";
-    case NavPhase::Reached: return "reached";
-    case NavPhase::Unreachable: return "unreachable";
-    case NavPhase::GaveUp: return "gave up";
-  }
-  return "?";
-}
-
 RunController::RunController(RunConfig config) : config_(std::move(config)) {}
 
 void RunController::setConfig(const RunConfig& c) {
@@ -84,6 +73,18 @@ bool RunController::start(const Grid& world, Point start, Point goal) {
   return true;
 }
 
+template <class F>
+bool RunController::guarded(F&& action) {
+  try {
+    return action();
+  } catch (const std::exception& e) {  // a planner bug must not take the editor down: show it, end the run
+    failed_ = true;
+    error_ = e.what();
+    note("error: " + error_);
+    return false;
+  }
+}
+
 void RunController::touch() { revision_ = render::nextSceneRevision(); }
 
 void RunController::stop() {
@@ -111,14 +112,11 @@ void RunController::step(Granularity g) {
   if (done()) return;
   const uint64_t moves = nav_->moves();
   const NavPhase phase = nav_->phase();
-  try {
+  guarded([&] {
     if (g == Granularity::Expansion) nav_->stepExpansion();
     else nav_->stepMove();
-  } catch (const std::exception& e) {
-    failed_ = true;
-    error_ = e.what();
-    note("error: " + error_);
-  }
+    return true;
+  });
   ++steps_;
   afterStep(moves, phase);
 }
@@ -246,14 +244,7 @@ void RunController::note(std::string line) {
 bool RunController::moveGoal(Point g) {
   if (!nav_ || failed_) return false;
   const NavPhase phase = nav_->phase();
-  bool ok = false;
-  try {
-    ok = nav_->setGoal(g);
-  } catch (const std::exception& e) {
-    failed_ = true;
-    error_ = e.what();
-    note("error: " + error_);
-  }
+  const bool ok = guarded([&] { return nav_->setGoal(g); });
   if (ok)
     note("goal moved to " + cellText(nav_->trueWorld().index(g)) + ": " + displayName() +
          " searches anew from the agent at " + cellText(nav_->trueWorld().index(nav_->agent())) +
@@ -265,14 +256,7 @@ bool RunController::moveGoal(Point g) {
 bool RunController::relocateAgent(Point s) {
   if (!nav_ || failed_) return false;
   const NavPhase phase = nav_->phase();
-  bool ok = false;
-  try {
-    ok = nav_->relocateAgent(s);
-  } catch (const std::exception& e) {
-    failed_ = true;
-    error_ = e.what();
-    note("error: " + error_);
-  }
+  const bool ok = guarded([&] { return nav_->relocateAgent(s); });
   if (ok) {
     const PlannerInfo* i = info();
     const bool learns = config_.plannerId == "rtaa" || config_.plannerId == "lrta";
@@ -293,13 +277,7 @@ bool RunController::wouldRefuse(Point p) const {
 void RunController::setTrueCell(Point p, bool blocked) {
   if (!nav_) return;
   touch();
-  try {
-    nav_->setTrueCell(p, blocked);
-  } catch (const std::exception& e) {
-    failed_ = true;
-    error_ = e.what();
-    note("error: " + error_);
-  }
+  guarded([&] { return nav_->setTrueCell(p, blocked); });
   markWorldChanged();
   planDirty_ = true;
   for (const Event& e : planner_->takeEvents()) {

@@ -97,6 +97,9 @@ class RunController {
  private:
   void afterStep(uint64_t movesBefore, NavPhase phaseBefore);
   void touch();
+  // Runs a navigator call; an exception ends the run with its message.
+  template <class F>
+  bool guarded(F&& action);
   void narrateEvents(const std::vector<Event>& events);
   std::string cellText(Cell c) const;
 
@@ -117,6 +120,5 @@ class RunController {
   uint64_t revision_ = 0;
 };
 
-std::string_view phaseName(NavPhase p);
 
 }  // namespace replan::ui

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "replan/grid.h"
@@ -51,6 +52,7 @@ struct NavigationResult {
 };
 
 enum class NavPhase : uint8_t { Planning, Moving, Reached, Unreachable, GaveUp };
+std::string_view phaseName(NavPhase p);  // "planning", "moving", "reached", "unreachable", "gave up"
 
 class Navigator {
  public:
