@@ -5,8 +5,8 @@
 #include <backends/imgui_impl_opengl2.h>
 #include <imgui.h>
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -95,7 +95,18 @@ int main(int argc, char** argv) {
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
-  GLFWwindow* window = glfwCreateWindow(initial.windowWidth, initial.windowHeight, "replan", nullptr, nullptr);
+  // The saved size, but never larger than the screen's work area (a 1400x900
+  // default on a 1280x800 projector would hide the status line).
+  int width = initial.windowWidth, height = initial.windowHeight;
+  if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
+    int x = 0, y = 0, areaW = 0, areaH = 0;
+    glfwGetMonitorWorkarea(monitor, &x, &y, &areaW, &areaH);
+    if (areaW > 0 && areaH > 0) {
+      width = std::min(width, areaW);
+      height = std::min(height, areaH);
+    }
+  }
+  GLFWwindow* window = glfwCreateWindow(width, height, "replan", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "replan: cannot create an OpenGL 2.1 window\n");
     glfwTerminate();
