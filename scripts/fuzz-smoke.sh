@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang into ${BUILD_DIR:-build-fuzz} and runs
-# each for ${FUZZ_SECONDS:-30} s on a copy of its seed corpus (tests/fuzz/corpus
-# stays untouched). Fails on any crash, leak, timeout or out-of-memory input;
-# the reproducer is left in <build>/fuzz-artifacts/<target>/.
+# each for ${FUZZ_SECONDS:-30} s, all three at once, on a copy of its seed
+# corpus (tests/fuzz/corpus stays untouched). Fails on any crash, leak, timeout
+# or out-of-memory input; the reproducer is left in <build>/fuzz-artifacts/<target>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -22,18 +22,30 @@ if ! cmake --build "$build_dir" -j"$jobs" --target fuzz_map fuzz_scen fuzz_chang
   exit 1
 fi
 
-failed=()
+# All three run at the same time (each is one process bounded by wall time), so
+# the step takes FUZZ_SECONDS however many cores there are.
+pids=()
+trap 'kill "${pids[@]}" 2>/dev/null' INT TERM
 for name in map scen changes; do
   corpus="$build_dir/fuzz-corpus/$name"
   artifacts="$build_dir/fuzz-artifacts/$name"
-  log="$build_dir/fuzz-$name.log"
   rm -rf "$corpus" "$artifacts"
   mkdir -p "$corpus" "$artifacts"
   cp -r "$root/tests/fuzz/corpus/$name/." "$corpus/"
-  echo "fuzz-smoke: fuzz_$name for ${seconds} s" >&2
-  status=0
   "$build_dir/fuzz_$name" "$corpus" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 \
-    -rss_limit_mb=2048 -artifact_prefix="$artifacts/" >"$log" 2>&1 || status=$?
+    -rss_limit_mb=2048 -artifact_prefix="$artifacts/" >"$build_dir/fuzz-$name.log" 2>&1 &
+  pids+=($!)
+done
+echo "fuzz-smoke: fuzz_map, fuzz_scen, fuzz_changes for ${seconds} s each, side by side" >&2
+
+failed=()
+i=0
+for name in map scen changes; do
+  artifacts="$build_dir/fuzz-artifacts/$name"
+  log="$build_dir/fuzz-$name.log"
+  status=0
+  wait "${pids[$i]}" || status=$?
+  i=$((i + 1))
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n1)
   echo "fuzz_$name: ${execs:-?} executions in ${seconds} s, exit status $status" >&2
   if [ "$status" -ne 0 ] || [ -n "$(ls -A "$artifacts")" ]; then
@@ -42,6 +54,7 @@ for name in map scen changes; do
     failed+=("fuzz_$name")
   fi
 done
+trap - INT TERM
 
 if [ ${#failed[@]} -ne 0 ]; then
   echo "fuzz-smoke: failures in ${failed[*]}" >&2

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite:
 #   1. the Release build's ctest suite (core, CLI, render snapshots, GUI under Xvfb)
-#   2. the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer
-#   3. a short libFuzzer run of each file reader (FUZZ_SECONDS, default 20)
+#   2. the core/CLI tests built with AddressSanitizer + UndefinedBehaviorSanitizer
+#      (fewer random cases: REPLAN_TEST_SCALE, see scripts/test-sanitize.sh)
+#   3. a short libFuzzer run of each file reader (FUZZ_SECONDS, default 15; all three at once)
 # and closes with one "N passed, N failed" line over all of them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,10 +13,11 @@ trap 'rm -rf "$logs"' EXIT
 
 failed_steps=()
 run_step() {  # name, command...
-  local name=$1
+  local name=$1 start=$SECONDS
   shift
   echo "== $name" >&2
   if ! "$@" 2>&1 | tee "$logs/$name.log"; then failed_steps+=("$name"); fi
+  echo "== $name: $((SECONDS - start)) s" >&2
 }
 
 release_tests() {
@@ -24,8 +26,9 @@ release_tests() {
   ctest --output-on-failure -j"$(nproc)" --timeout 600
 }
 run_step release release_tests
-run_step sanitize scripts/test-sanitize.sh
-FUZZ_SECONDS=${FUZZ_SECONDS:-20} run_step fuzz scripts/fuzz-smoke.sh
+# BUILD_DIR names the Release build only; the other two have their own.
+BUILD_DIR=${ASAN_BUILD_DIR:-build-asan} run_step sanitize scripts/test-sanitize.sh
+BUILD_DIR=${FUZZ_BUILD_DIR:-build-fuzz} FUZZ_SECONDS=${FUZZ_SECONDS:-15} run_step fuzz scripts/fuzz-smoke.sh
 
 # ctest prints "N% tests passed, F tests failed out of T"; each clean fuzz target counts as one test.
 passed=0

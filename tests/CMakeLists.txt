@@ -7,6 +7,9 @@ target_link_libraries(replan_test_main PUBLIC Catch2::Catch2)
 # One executable per test file so a failing build in one area does not hide
 # the others; every TEST_CASE becomes its own ctest test.
 file(GLOB REPLAN_CORE_TESTS CONFIGURE_DEPENDS core_*.cpp)
+# All of them as one target (scripts/test-sanitize.sh): make builds a list of
+# --target goals one goal at a time, i.e. each test file on one core.
+add_custom_target(replan_core_tests)
 foreach(src ${REPLAN_CORE_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} $<TARGET_OBJECTS:replan_test_main>)
@@ -16,6 +19,7 @@ foreach(src ${REPLAN_CORE_TESTS})
     REPLAN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
     REPLAN_CLI="$<TARGET_FILE:replan-cli>")
   add_dependencies(${name} replan-cli)
+  add_dependencies(replan_core_tests ${name})
   catch_discover_tests(${name} PROPERTIES TIMEOUT 600 LABELS core)
 endforeach()
 
@@ -25,3 +29,9 @@ foreach(area render gui bench)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()
 endforeach()
+
+# Slowest tests first under ctest -j (COST); after the discovery files above.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/cost.cmake)
+if(TEST gui_smoke)
+  set_tests_properties(gui_smoke PROPERTIES COST 11)
+endif()

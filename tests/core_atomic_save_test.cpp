@@ -17,6 +17,7 @@
 
 #include "replan/generators.h"
 #include "replan/map_io.h"
+#include "test_scale.h"
 
 using namespace replan;
 namespace fs = std::filesystem;
@@ -95,7 +96,8 @@ TEST_CASE("a save killed at any moment leaves the old map or the new one, never 
 
   Rng rng(99);
   int keptOld = 0, gotNew = 0, strays = 0;
-  for (int trial = 0; trial < kTrials; ++trial) {
+  const int trials = test_scale::scaled(kTrials);
+  for (int trial = 0; trial < trials; ++trial) {
     const Grid* next = current == &a ? &b : &a;
     const pid_t pid = startSave(path, *next);
     REQUIRE(pid > 0);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "oracle.h"
+#include "test_scale.h"
 #include "replan/generators.h"
 #include "replan/grid.h"
 #include "replan/navigator.h"
@@ -270,7 +271,7 @@ TEST_CASE("Repairs after random blocks, unblocks and start moves match a fresh s
   for (const char* id : kIncremental)
     for (Connectivity conn : {Connectivity::Four, Connectivity::Eight}) {
       RepairTotals sum;
-      for (uint64_t seed = 1; seed <= 12; ++seed) {
+      for (uint64_t seed = 1; seed <= test_scale::scaled(uint64_t{12}); ++seed) {
         const RepairTotals t = runSequence(id, conn, seed, {}, 300);
         sum.repairExpanded += t.repairExpanded;
         sum.freshExpanded += t.freshExpanded;
@@ -294,7 +295,7 @@ TEST_CASE("Repairs stay exact with every heuristic, tie-break and neighbour orde
   for (const char* id : kIncremental)
     for (Connectivity conn : {Connectivity::Four, Connectivity::Eight})
       for (size_t v = 0; v < variants.size(); ++v)
-        for (uint64_t seed = 1; seed <= 3; ++seed) {
+        for (uint64_t seed = 1; seed <= test_scale::scaled(uint64_t{3}); ++seed) {
           INFO("options variant " << v);
           runSequence(id, conn, 100 + seed, variants[v], 150);
         }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "oracle.h"
+#include "test_scale.h"
 #include "replan/generators.h"
 #include "replan/registry.h"
 
@@ -181,7 +182,7 @@ TEST_CASE("learned heuristics stay admissible, consistent and monotone, and the 
 }
 
 TEST_CASE("with lookahead 1 RTAA* and LRTA* make the same moves and learn the same values") {
-  const auto ws = worlds(40, 2718);
+  const auto ws = worlds(test_scale::scaled(40), 2718);
   for (size_t i = 0; i < ws.size(); ++i) {
     INFO("world " << i);
     const Trip a = drive("rtaa", ws[i], 1, 0, false), b = drive("lrta", ws[i], 1, 0, false);

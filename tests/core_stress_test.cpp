@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "oracle.h"
+#include "test_scale.h"
 #include "replan/generators.h"
 #include "replan/navigator.h"
 #include "replan/registry.h"
@@ -207,15 +208,16 @@ void runRound(const Round& r, Outcomes& out) {
 }  // namespace
 
 TEST_CASE("every planner survives random painting during navigation", "[stress]") {
+  const uint64_t rounds = test_scale::scaled(kRoundsPerPlanner);
   for (const PlannerInfo& info : plannerRegistry()) {
     Outcomes out;
-    for (uint64_t seed = 1; seed <= kRoundsPerPlanner; ++seed) runRound(makeRound(info, seed), out);
+    for (uint64_t seed = 1; seed <= rounds; ++seed) runRound(makeRound(info, seed), out);
     std::ostringstream summary;
     for (const auto& [kind, n] : out.byKind) summary << kind << ": " << n << "; ";
     summary << "edits painted " << out.painted << ", refused " << out.refused;
     INFO(info.id << ": " << summary.str());
     // The rounds exercise both endings and both kinds of edit.
-    CHECK(out.byKind["reached"] > static_cast<int>(kRoundsPerPlanner) / 4);
+    CHECK(out.byKind["reached"] > static_cast<int>(rounds) / 4);
     CHECK(out.byKind["unreachable"] + out.byKind["unreachable, stale belief"] > 0);
     CHECK(out.refused > 0);
     CHECK(out.painted > 0);
