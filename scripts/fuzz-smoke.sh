@@ -3,6 +3,7 @@
 # each for ${FUZZ_SECONDS:-30} s, all three at once, on a copy of its seed
 # corpus (tests/fuzz/corpus stays untouched). Fails on any crash, leak, timeout
 # or out-of-memory input; the reproducer is left in <build>/fuzz-artifacts/<target>/.
+# FUZZ_BUILD_ONLY=1: build, do not run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -21,6 +22,7 @@ if ! cmake --build "$build_dir" -j"$jobs" --target fuzz_map fuzz_scen fuzz_chang
   echo "fuzz-smoke: build failed (full log: $build_dir/fuzz-build.log)" >&2
   exit 1
 fi
+[ -z "${FUZZ_BUILD_ONLY:-}" ] || exit 0
 
 # All three run at the same time (each is one process bounded by wall time), so
 # the step takes FUZZ_SECONDS however many cores there are.

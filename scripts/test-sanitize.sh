@@ -17,6 +17,12 @@ for tool in clang clang++; do
   command -v "$tool" >/dev/null || { echo "test-sanitize: $tool not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
 done
 
+# A build dir configured with another compiler (g++ before) cannot switch in
+# place: CMake would drop the cache and with it the options below.
+cache="$build_dir/CMakeCache.txt"
+if [ -f "$cache" ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++$' "$cache"; then
+  rm -rf "$cache" "$build_dir/CMakeFiles"
+fi
 flags="-O1 -g1 -DNDEBUG"
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DREPLAN_SANITIZE=ON -DREPLAN_BUILD_GUI=OFF \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \

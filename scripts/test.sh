@@ -9,7 +9,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 logs=$(mktemp -d)
-trap 'rm -rf "$logs"' EXIT
+fuzz_dir=${FUZZ_BUILD_DIR:-build-fuzz}
+
+# The fuzz build (clang, core library only) needs nothing from the other steps:
+# it runs beside the Release build on one job, in the cycles that build leaves
+# idle (links, its last files), and the fuzz step then finds it done.
+FUZZ_BUILD_ONLY=1 JOBS=1 BUILD_DIR=$fuzz_dir setsid scripts/fuzz-smoke.sh >"$logs/fuzz-build.log" 2>&1 &
+fuzz_build=$!
+trap '[ -z "$fuzz_build" ] || kill -- -"$fuzz_build" 2>/dev/null; rm -rf "$logs"' EXIT
 
 failed_steps=()
 run_step() {  # name, command...
@@ -28,7 +35,10 @@ release_tests() {
 run_step release release_tests
 # BUILD_DIR names the Release build only; the other two have their own.
 BUILD_DIR=${ASAN_BUILD_DIR:-build-asan} run_step sanitize scripts/test-sanitize.sh
-BUILD_DIR=${FUZZ_BUILD_DIR:-build-fuzz} FUZZ_SECONDS=${FUZZ_SECONDS:-15} run_step fuzz scripts/fuzz-smoke.sh
+# A failed background build is rebuilt, and reported, by fuzz-smoke.sh itself.
+wait "$fuzz_build" || true
+fuzz_build=""
+BUILD_DIR=$fuzz_dir FUZZ_SECONDS=${FUZZ_SECONDS:-15} run_step fuzz scripts/fuzz-smoke.sh
 
 # ctest prints "N% tests passed, F tests failed out of T"; each clean fuzz target counts as one test.
 passed=0

@@ -3,6 +3,11 @@ include(Catch)
 
 add_library(replan_test_main OBJECT support/catch_main.cpp)
 target_link_libraries(replan_test_main PUBLIC Catch2::Catch2)
+if(REPLAN_SANITIZE)
+  # Catch2's runner is not what the sanitizers are for; uninstrumented and
+  # without debug info the largest file of the build compiles in half the time.
+  target_compile_options(replan_test_main PRIVATE -fno-sanitize=all -g0)
+endif()
 
 # One executable per test file so a failing build in one area does not hide
 # the others; every TEST_CASE becomes its own ctest test.
