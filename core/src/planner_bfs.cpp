@@ -8,8 +8,9 @@ namespace replan {
 
 namespace {
 struct BfsPolicy {
-  static constexpr bool kFifo = true, kUseG = false, kUseH = false, kReopen = false, kLearned = false,
-                        kBudget = false;
+  // Every trait is spelled out; the FIFO path never reads kUseG or kReopen.
+  [[maybe_unused]] static constexpr bool kFifo = true, kUseG = false, kUseH = false, kReopen = false,
+                                         kLearned = false, kBudget = false;
 };
 }  // namespace
 
