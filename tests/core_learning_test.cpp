@@ -12,6 +12,7 @@
 
 #include "oracle.h"
 #include "test_scale.h"
+#include "random_worlds.h"
 #include "replan/generators.h"
 #include "replan/registry.h"
 
@@ -21,26 +22,10 @@ namespace {
 
 constexpr double kTol = 1e-9;
 
-struct World {
-  Grid grid;
-  Point start, goal;
-};
+using test_worlds::World;
 
-std::vector<World> worlds(int count, uint64_t seed) {
-  std::vector<World> out;
-  Rng rng(seed);
-  for (int i = 0; i < count; ++i) {
-    const int w = 8 + rng.below(18), h = 8 + rng.below(18);
-    World wd{randomGrid(w, h, 0.1 + 0.25 * rng.uniform(), seed + static_cast<uint64_t>(i),
-                        i % 2 ? Connectivity::Eight : Connectivity::Four),
-             {rng.below(w), rng.below(h)},
-             {rng.below(w), rng.below(h)}};
-    wd.grid.setBlocked(wd.start, false);
-    wd.grid.setBlocked(wd.goal, false);
-    out.push_back(std::move(wd));
-  }
-  return out;
-}
+// 8..25 cells a side, 10-35% obstacles.
+std::vector<World> worlds(int count, uint64_t seed) { return test_worlds::randomWorlds(count, seed, {8, 25, 0.1, 0.35}); }
 
 std::vector<double> learnedH(const Planner& p, const Grid& g) {
   std::vector<double> h(static_cast<size_t>(g.cellCount()));

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "random_worlds.h"
 #include "replan/generators.h"
 #include "replan/registry.h"
 
@@ -33,27 +34,10 @@ std::unique_ptr<Planner> make(const std::string& id) {
   return p;
 }
 
-struct World {
-  Grid grid;
-  Point start, goal;
-};
+using test_worlds::World;
 
-// Seeded grids of mixed size, density and connectivity with free start and goal.
-std::vector<World> worlds(int count, uint64_t seed) {
-  std::vector<World> out;
-  Rng rng(seed);
-  for (int i = 0; i < count; ++i) {
-    const int w = 1 + rng.below(30), h = 1 + rng.below(30);
-    World wd{randomGrid(w, h, 0.35 * rng.uniform(), seed + static_cast<uint64_t>(i),
-                        i % 2 ? Connectivity::Eight : Connectivity::Four),
-             {rng.below(w), rng.below(h)},
-             {rng.below(w), rng.below(h)}};
-    wd.grid.setBlocked(wd.start, false);
-    wd.grid.setBlocked(wd.goal, false);
-    out.push_back(std::move(wd));
-  }
-  return out;
-}
+// 1..30 cells a side, 0-35% obstacles.
+std::vector<World> worlds(int count, uint64_t seed) { return test_worlds::randomWorlds(count, seed); }
 
 bool sameView(const CellView& a, const CellView& b) {
   return a.g == b.g && a.h == b.h && a.rhs == b.rhs && a.key == b.key && a.flags == b.flags;
