@@ -2,10 +2,13 @@
 // sidecar, pseudo-code line mapping, and the run controller's narration.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "document.h"
+#include "oracle.h"
+#include "replan/generators.h"
 #include "pseudo_code.h"
 #include "replan/map_io.h"
 #include "replan/registry.h"
@@ -104,6 +107,32 @@ TEST_CASE("a map without a sidecar, or with a stale one, gets free start and goa
   REQUIRE(!d.grid.blocked(d.start));
   REQUIRE(!d.grid.blocked(d.goal));
   REQUIRE_THROWS_AS(loadDocument(scratch("nope.map").string()), MapError);
+}
+
+TEST_CASE("maps that name no start/goal get a solvable pair: the far corners of the largest region") {
+  int oldRuleUnsolvable = 0;  // the nearest free cells to the corners, as before
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    const Grid g = generate({GeneratorKind::Random, 60, 40, seed, 0.38, seed % 2 ? Connectivity::Eight : Connectivity::Four});
+    Point start, goal;
+    placeConnectedEndpoints(g, start, goal);
+    INFO("seed " << seed << " start " << start.x << "," << start.y << " goal " << goal.x << "," << goal.y);
+    REQUIRE(!g.blocked(start));
+    REQUIRE(!g.blocked(goal));
+    REQUIRE(!(start == goal));
+    REQUIRE(std::isfinite(oracle::shortestCost(g, start, goal)));
+    Point cornerStart{0, 0}, cornerGoal{59, 39};
+    placeEndpoints(g, cornerStart, cornerGoal);
+    oldRuleUnsolvable += !std::isfinite(oracle::shortestCost(g, cornerStart, cornerGoal));
+  }
+  REQUIRE(oldRuleUnsolvable > 0);  // the case is one the old rule got wrong
+  // An empty map: exactly the corners.
+  Point s, t;
+  placeConnectedEndpoints(Grid(7, 5), s, t);
+  REQUIRE(s == Point{0, 0});
+  REQUIRE(t == Point{6, 4});
+  // The shipped random map (no sidecar, no .scen) opens with a reachable goal.
+  const Document d = loadDocument(std::string(REPLAN_ASSETS_DIR) + "/maps/random100.map");
+  REQUIRE(std::isfinite(oracle::shortestCost(d.grid, d.start, d.goal)));
 }
 
 TEST_CASE("every registry planner has pseudo-code with a line for expansions, paths and agent moves") {

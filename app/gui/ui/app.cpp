@@ -358,7 +358,9 @@ void App::replaceGrid(Grid g, Point start, Point goal, const std::string& label)
 void App::newGrid(const GeneratorParams& p) {
   try {
     Grid g = generate(p);
-    replaceGrid(std::move(g), {0, 0}, {p.width - 1, p.height - 1}, "new grid");
+    Point start, goal;
+    placeConnectedEndpoints(g, start, goal);
+    replaceGrid(std::move(g), start, goal, "new grid");
     setMessage("new " + std::to_string(p.width) + "x" + std::to_string(p.height) + " grid: " +
                std::string(generatorLabel(p.kind)) +
                (p.kind == GeneratorKind::Empty ? std::string() : ", seed " + std::to_string(p.seed)));

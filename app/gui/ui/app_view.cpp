@@ -150,6 +150,12 @@ void App::drawGridWindow(const render::Rect& area) {
                        std::to_string(doc_.grid.height()) + "  " +
                        (doc_.grid.connectivity() == Connectivity::Four ? "4-conn" : "8-conn");
   if (recording_) status += "  [REC " + std::to_string(recordFrame_) + "]";
+  if (playing()) {  // how the machine keeps up: frame rate and where a frame's time goes
+    char perf[96];
+    std::snprintf(perf, sizeof perf, "  %.0f fps (steps %.1f ms, UI %.1f ms)", ImGui::GetIO().Framerate,
+                  lastStepMillis_, uiMillis_);
+    status += perf;
+  }
   if (!message_.empty()) status += "  |  " + message_;
   ImGui::TextColored(text, "%s", status.c_str());
   ImGui::End();

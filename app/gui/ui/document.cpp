@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include "replan/generators.h"
 #include "replan/map_io.h"
@@ -41,14 +42,54 @@ void placeEndpoints(const Grid& g, Point& start, Point& goal) {
   }
 }
 
+void placeConnectedEndpoints(const Grid& g, Point& start, Point& goal) {
+  const int w = g.width(), h = g.height();
+  std::vector<int> region(static_cast<size_t>(g.cellCount()), -1);
+  std::vector<Cell> queue;
+  int best = -1;
+  size_t bestSize = 0;
+  Point bestStart{0, 0}, bestGoal{0, 0};
+  for (Cell seed = 0; seed < g.cellCount(); ++seed) {
+    if (g.blocked(seed) || region[static_cast<size_t>(seed)] >= 0) continue;
+    const int id = seed;  // any unique number
+    queue.assign(1, seed);
+    region[static_cast<size_t>(seed)] = id;
+    Point lo = g.point(seed), hi = lo;
+    for (size_t k = 0; k < queue.size(); ++k) {
+      const Point p = g.point(queue[k]);
+      if (p.x + p.y < lo.x + lo.y) lo = p;
+      if (p.x + p.y > hi.x + hi.y) hi = p;
+      const Point next[4] = {{p.x, p.y - 1}, {p.x - 1, p.y}, {p.x, p.y + 1}, {p.x + 1, p.y}};
+      for (Point q : next) {
+        if (q.x < 0 || q.y < 0 || q.x >= w || q.y >= h) continue;
+        const Cell c = g.index(q);
+        if (g.blocked(c) || region[static_cast<size_t>(c)] >= 0) continue;
+        region[static_cast<size_t>(c)] = id;
+        queue.push_back(c);
+      }
+    }
+    if (queue.size() > bestSize) {
+      best = id;
+      bestSize = queue.size();
+      bestStart = lo;
+      bestGoal = hi;
+    }
+  }
+  if (best < 0 || bestSize < 2) {
+    placeEndpoints(g, start, goal);
+    return;
+  }
+  start = bestStart;
+  goal = bestGoal;
+}
+
 std::string sidecarPath(const std::string& mapPath) { return mapPath + ".start.scen"; }
 
 Document loadDocument(const std::string& path) {
   Document doc;
   doc.grid = loadMap(path);
   doc.path = path;
-  doc.start = {0, 0};
-  doc.goal = {doc.grid.width() - 1, doc.grid.height() - 1};
+  bool named = false;
   for (const std::string& scen : {sidecarPath(path), path + ".scen"}) {
     if (!std::filesystem::exists(scen)) continue;
     try {
@@ -56,13 +97,15 @@ Document loadDocument(const std::string& path) {
       if (!entries.empty()) {
         doc.start = entries.front().start;
         doc.goal = entries.front().goal;
+        named = true;
         break;
       }
     } catch (const std::exception&) {
       // A stale scenario must not stop the map from opening; endpoints are placed below.
     }
   }
-  placeEndpoints(doc.grid, doc.start, doc.goal);  // keeps free cells where they are
+  if (named) placeEndpoints(doc.grid, doc.start, doc.goal);  // keeps free cells where they are
+  else placeConnectedEndpoints(doc.grid, doc.start, doc.goal);
   doc.dirty = false;
   return doc;
 }

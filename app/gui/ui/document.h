@@ -35,6 +35,11 @@ std::optional<Point> nearestFree(const Grid& g, Point p, std::optional<Point> av
 // Moves start/goal onto free cells: kept where free, else the nearest free
 // cell (start near the top-left, goal near the bottom-right when unset).
 void placeEndpoints(const Grid& g, Point& start, Point& goal);
+// Start and goal for a map that names none: the most top-left and most
+// bottom-right cells (by x + y) of the largest 4-connected free region, so a
+// new or opened map is solvable whenever two free cells touch. Falls back to
+// placeEndpoints when that region is a single cell.
+void placeConnectedEndpoints(const Grid& g, Point& start, Point& goal);
 
 // Path of the start/goal sidecar of a map file.
 std::string sidecarPath(const std::string& mapPath);
