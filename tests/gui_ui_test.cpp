@@ -35,6 +35,19 @@ void emptyGrid(Harness& h, int w, int hh, Point start, Point goal, Connectivity 
   h.frames(2);
 }
 
+// A 20x12 empty map, start (1,5), goal (18,5): `planner` runs `moves` agent moves (M key).
+const Navigator* runFewMoves(Harness& h, const std::string& planner, bool knownWorld, uint64_t moves) {
+  emptyGrid(h, 20, 12, {1, 5}, {18, 5});
+  h.app().setPanePlanner(0, planner);
+  h.app().setKnownWorld(knownWorld);
+  h.moveTo(h.cellCenter({0, 0}));
+  for (uint64_t i = 0; i < moves; ++i) h.key('M');
+  const Navigator* nav = h.app().pane(0).navigator();
+  REQUIRE(nav);
+  REQUIRE(nav->moves() == moves);
+  return nav;
+}
+
 int blockedIn(const Grid& g, int x0, int y0, int x1, int y1) {
   int n = 0;
   for (int y = y0; y <= y1; ++y)
@@ -97,14 +110,7 @@ TEST_CASE("dragging the goal moves it, and undo moves it back") {
 
 TEST_CASE("dragging the goal mid-run: the agent keeps its place and knowledge and heads for the new goal") {
   Harness h;
-  emptyGrid(h, 20, 12, {1, 5}, {18, 5});
-  h.app().setPanePlanner(0, "forward-astar");
-  h.app().setKnownWorld(false);
-  h.moveTo(h.cellCenter({0, 0}));
-  for (int i = 0; i < 3; ++i) h.key('M');
-  const Navigator* nav = h.app().pane(0).navigator();
-  REQUIRE(nav);
-  REQUIRE(nav->moves() == 3);
+  const Navigator* nav = runFewMoves(h, "forward-astar", false, 3);
   const Point agent = nav->agent();
   const size_t trail = nav->trail().size();
   const uint64_t searches = h.app().pane(0).result().searches;
@@ -136,14 +142,7 @@ TEST_CASE("dragging the goal mid-run: the agent keeps its place and knowledge an
 
 TEST_CASE("dragging the start mid-run puts the agent there; D* Lite repairs, keeping its search") {
   Harness h;
-  emptyGrid(h, 20, 12, {1, 5}, {18, 5});
-  h.app().setPanePlanner(0, "dstar-lite");
-  h.app().setKnownWorld(true);
-  h.moveTo(h.cellCenter({0, 0}));
-  for (int i = 0; i < 2; ++i) h.key('M');
-  const Navigator* nav = h.app().pane(0).navigator();
-  REQUIRE(nav);
-  REQUIRE(nav->moves() == 2);
+  const Navigator* nav = runFewMoves(h, "dstar-lite", true, 2);
   const uint64_t searches = h.app().pane(0).result().searches;
   const uint64_t expanded = h.app().pane(0).result().expanded;
 
