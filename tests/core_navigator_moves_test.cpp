@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "nav_compare.h"
 #include "oracle.h"
 #include "replan/generators.h"
 #include "replan/navigator.h"
@@ -87,13 +88,7 @@ Snapshot snapshot(const Navigator& nav) {
 }
 
 void requireSame(const Snapshot& a, const Snapshot& b) {
-  REQUIRE(a.r.reached == b.r.reached);
-  REQUIRE(a.r.unreachable == b.r.unreachable);
-  REQUIRE(a.r.moves == b.r.moves);
-  REQUIRE(a.r.cost == b.r.cost);
-  REQUIRE(a.r.expanded == b.r.expanded);
-  REQUIRE(a.r.generated == b.r.generated);
-  REQUIRE(a.r.searches == b.r.searches);
+  requireSameCounters(a.r, b.r);
   REQUIRE(a.r.planningMillis == b.r.planningMillis);
   REQUIRE(a.phase == b.phase);
   REQUIRE(a.agent == b.agent);

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "nav_compare.h"
 #include "oracle.h"
 #include "replan/generators.h"
 #include "replan/navigator.h"
@@ -803,11 +804,7 @@ TEST_CASE("navigator: run(), step(), stepExpansion() and stepMove() give identic
       auto same = [](const Outcome& a, const Outcome& b) {
         REQUIRE(a.trail == b.trail);
         REQUIRE(a.phase == b.phase);
-        REQUIRE(a.r.moves == b.r.moves);
-        REQUIRE(a.r.cost == b.r.cost);
-        REQUIRE(a.r.expanded == b.r.expanded);
-        REQUIRE(a.r.generated == b.r.generated);
-        REQUIRE(a.r.searches == b.r.searches);
+        requireSameCounters(a.r, b.r);
         REQUIRE(a.belief == b.belief);
       };
       const Outcome ran = drive(0, false);
