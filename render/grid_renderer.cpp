@@ -109,7 +109,7 @@ void GridRenderer::recolor(const GridScene& scene, const Theme& th, bool dim, bo
   const Grid& world = *scene.world;
   const int n = world.cellCount();
   colors_.resize(static_cast<size_t>(n));
-  flags_.assign(usePlanner ? static_cast<size_t>(n) : 0, 0);
+  flags_.resize(usePlanner ? static_cast<size_t>(n) : 0);  // allCellFlags writes every cell
   if (usePlanner) scene.planner->allCellFlags(flags_);
   // colour = table[blocked | known << 1 | flag state << 2], flag state 0 none,
   // 1 closed, 2 open, 3 inconsistent (the strongest wins): a branch-free loop
@@ -127,14 +127,11 @@ void GridRenderer::recolor(const GridScene& scene, const Theme& th, bool dim, bo
   const uint8_t* blockedBits = world.blockedBits().data();
   const uint8_t* beliefBits = dim && beliefOk ? scene.belief->blockedBits().data() : nullptr;
   const uint8_t* sensedBits = dim && mask ? scene.sensedMask.data() : nullptr;
-  const bool sensedFn = dim && !mask && scene.sensed;
   const uint8_t* flagBits = usePlanner ? flags_.data() : nullptr;
   for (Cell c = 0; c < n; ++c) {
     const size_t i = static_cast<size_t>(c);
     const unsigned blocked = blockedBits[i] != 0;
-    unsigned known = 1;
-    if (sensedBits) known = sensedBits[i] != 0;
-    else if (sensedFn) known = scene.sensed(c) ? 1 : 0;
+    unsigned known = sensedBits ? sensedBits[i] != 0 : 1;
     if (beliefBits) known &= static_cast<unsigned>((beliefBits[i] != 0) == (blocked != 0));
     const unsigned state = flagBits ? stateOf[flagBits[i] & 7] : 0;
     colors_[i] = table[blocked | known << 1 | state << 2];
@@ -201,8 +198,7 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
   const bool tintUpdated = st.showUpdated && cs < 4.0f;
 
   const bool mask = scene.sensedMask.size() == static_cast<size_t>(n);
-  const bool anySensed = mask || static_cast<bool>(scene.sensed);
-  const bool dim = st.dimUnknown && (anySensed || beliefOk);
+  const bool dim = st.dimUnknown && (mask || beliefOk);
 
   // --- cell colours -> texture -------------------------------------------------
   // Skipped when the client promises nothing changed (scene.revision) and the

@@ -30,8 +30,7 @@ std::string describeCell(const GridScene& scene, Point p) {
   if (!scene.world || !scene.world->inBounds(p)) return s;
   const Cell c = scene.world->index(p);
   const bool useMask = scene.sensedMask.size() == static_cast<size_t>(scene.world->cellCount());
-  const bool sensed = useMask ? scene.sensedMask[static_cast<size_t>(c)] != 0
-                                                 : !scene.sensed || scene.sensed(c);
+  const bool sensed = !useMask || scene.sensedMask[static_cast<size_t>(c)] != 0;
   s += scene.world->blocked(c) ? " blocked" : " free";
   if (!sensed) s += " (not sensed)";
   else if (scene.belief && scene.belief->inBounds(p) && scene.belief->blocked(c) != scene.world->blocked(c))

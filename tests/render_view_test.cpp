@@ -138,7 +138,9 @@ TEST_CASE("describeCell reports values, rhs and key, and inf", "[render]") {
   farScene.planner = far.get();
   CHECK(describeCell(farScene, {39, 0}).find("g=inf") != std::string::npos);
   grid.setBlocked(Point{2, 0}, true);
-  scene.sensed = [](Cell c) { return c != 3; };
+  std::vector<uint8_t> sensed(static_cast<size_t>(grid.cellCount()), 1);
+  sensed[3] = 0;
+  scene.sensedMask = sensed;
   CHECK(describeCell(scene, {2, 0}).find("blocked") != std::string::npos);
   CHECK(describeCell(scene, {3, 0}).find("not sensed") != std::string::npos);
 }
@@ -154,7 +156,8 @@ TEST_CASE("cell colours: flags, unknown cells dimmed, belief differences dimmed"
   GridScene scene;
   scene.world = &world;
   scene.belief = &belief;
-  scene.sensed = [](Cell c) { return c != 2; };
+  const std::vector<uint8_t> sensed = {1, 1, 0, 1};  // (2,0) not sensed
+  scene.sensedMask = sensed;
   scene.planner = planner.get();
   DrawStyle st;
   GridRenderer r;
@@ -169,7 +172,7 @@ TEST_CASE("cell colours: flags, unknown cells dimmed, belief differences dimmed"
   CHECK(c[2] == st.theme.unknownFree);     // not sensed
   CHECK(c[3] == st.theme.unknownBlocked);  // sensed, but the belief says free
   scene.belief = nullptr;
-  scene.sensed = nullptr;
+  scene.sensedMask = {};
   dl = gl.beginFrame();
   r.drawGrid(dl, area, scene, GridTransform::fit(area, 4, 1), st);
   gl.endFrame(st.theme.background);

@@ -55,7 +55,7 @@ render::GridScene NavPane::scene() {
   const Navigator& nav = *nav_;
   s.world = &nav.trueWorld();
   s.belief = &nav.belief();
-  if (!nav.options().knownWorld) s.sensed = [&nav](Cell c) { return nav.sensed(c); };
+  if (!nav.options().knownWorld) s.sensedMask = nav.sensedMask();
   s.planner = planner_.get();
   s.start = nav.start();
   s.goal = nav.goal();

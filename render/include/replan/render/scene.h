@@ -3,7 +3,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -25,8 +24,9 @@ struct GridScene {
   // sensed, or its belief differs from the world) is drawn dimmed.
   const Grid* world = nullptr;   // required: the true world (free / blocked)
   const Grid* belief = nullptr;  // optional: the agent's knowledge (same size as world)
-  std::function<bool(Cell)> sensed;  // optional: has the agent sensed cell c? unset = all sensed
-  std::span<const uint8_t> sensedMask;  // optional, faster than `sensed`: one byte per cell, nonzero = sensed
+  // optional: one byte per cell of world, nonzero = the agent has sensed it
+  // (Navigator::sensedMask). Empty (or another size) = every cell sensed.
+  std::span<const uint8_t> sensedMask;
   const Planner* planner = nullptr;  // optional: open/closed/inconsistent colours, cell numbers, rhs
 
   std::optional<Point> start;
