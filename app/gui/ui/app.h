@@ -113,10 +113,8 @@ class App {
   const std::string& message() const { return message_; }
   bool summaryVisible() const { return showSummary_; }
   int framesRecorded() const { return recordFrame_; }
-  // Timing of the last frame(): all of it, and the part spent stepping runs.
-  double lastFrameMillis() const { return lastFrameMillis_; }
+  // Time the last frame() spent stepping the runs.
   double lastStepMillis() const { return lastStepMillis_; }
-  double stepBudgetMillis() const;
   bool autosaveOffered() const { return offerAutosave_; }
   // The answer to "restore the unsaved map of the last session?".
   void answerAutosave(bool restore);
@@ -137,6 +135,7 @@ class App {
   bool allDone() const;
   void tick(float dt);
   void advance(int steps, bool narrate);
+  double stepBudgetMillis() const;
   bool canBlock(Point p) const;
   void setCell(Point p, bool blocked);
   void paintBrush(Point center, bool blocked);
@@ -196,7 +195,7 @@ class App {
   bool playing_ = false;
   bool runToEnd_ = false;
   double stepCredit_ = 0.0;
-  double lastFrameMillis_ = 0.0, lastStepMillis_ = 0.0;
+  double lastStepMillis_ = 0.0;
   double uiMillis_ = 0.0;  // smoothed non-stepping part of frame()
   Granularity granularity_ = Granularity::Expansion;
   Tool tool_ = Tool::Wall;

@@ -66,9 +66,9 @@ void App::frame() {
   drawDialogs();
   drawHelp();
   drawSummary();
-  lastFrameMillis_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double frameMillis = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   // Smoothed, so one slow frame (a file dialog) does not stall the run.
-  uiMillis_ += 0.2 * (std::max(0.0, lastFrameMillis_ - lastStepMillis_) - uiMillis_);
+  uiMillis_ += 0.2 * (std::max(0.0, frameMillis - lastStepMillis_) - uiMillis_);
 
   if (options_.persist && doc_.dirty && editSerial_ != autosavedSerial_ &&
       std::chrono::duration<double>(std::chrono::steady_clock::now() - lastAutosave_).count() > kAutosaveSeconds) {

@@ -258,15 +258,13 @@ bool RunController::relocateAgent(Point s) {
   const NavPhase phase = nav_->phase();
   const bool ok = guarded([&] { return nav_->relocateAgent(s); });
   if (ok) {
-    const PlannerInfo* i = info();
     const bool learns = config_.plannerId == "rtaa" || config_.plannerId == "lrta";
     const std::string how = planner_->incremental() ? " repairs its plan, keeping g and rhs"
                             : learns                ? " searches again, keeping its learned h"
                                                     : " searches again from there";
-    note("agent put on " + cellText(nav_->trueWorld().index(s)) + " (a new trajectory): " +
-         (i ? i->name : config_.plannerId) + how);
+    note("agent put on " + cellText(nav_->trueWorld().index(s)) + " (a new trajectory): " + displayName() + how);
   }
-  afterStep(nav_->moves() + 1, phase);  // a relocation is not a move
+  afterStep(nav_->moves(), phase);  // moves restarted at 0: narrated as no move
   return ok;
 }
 
