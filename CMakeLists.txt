@@ -31,9 +31,9 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 
 # --- core: planners, grid, map files. No GL, no ImGui. ---------------------
-file(GLOB REPLAN_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp)
+file(GLOB_RECURSE REPLAN_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp)
 add_library(replan_core STATIC ${REPLAN_CORE_SOURCES})
-target_include_directories(replan_core PUBLIC core/include)
+target_include_directories(replan_core PUBLIC core/include PRIVATE core/src)
 target_link_libraries(replan_core PUBLIC Threads::Threads)
 
 # --- render: GL drawing + offscreen/PNG helpers; links no GL library itself,

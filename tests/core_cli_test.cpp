@@ -84,20 +84,19 @@ TEST_CASE("cli: planners lists every registry id, one per line") {
   CHECK(r.err.empty());
   std::vector<std::string> ids;
   for (const auto& p : replan::plannerRegistry()) ids.push_back(p.id);
-  CHECK(ids.size() == 9);
+  CHECK(ids.size() >= 9);
   CHECK(lines(r.out) == ids);
-  CHECK(lines(r.out) == std::vector<std::string>{"bfs", "dijkstra", "best-first", "astar", "forward-astar", "rtaa",
-                                                 "lrta", "lpa", "dstar-lite"});
 }
 
 TEST_CASE("cli: planners --long adds name, kind and parameters") {
   const Run r = cli({"planners", "--long"});
   REQUIRE(r.code == 0);
   const auto rows = lines(r.out);
-  REQUIRE(rows.size() == 10);
-  CHECK(rows[0] == "id\tname\tkind\toptimal\tparams");
-  CHECK(rows[4] == "astar\tA*\tstatic\tyes\t-");
-  CHECK_THAT(rows[6], Catch::StartsWith("rtaa\tRTAA*\tdynamic\tno\tlookahead=0"));
+  REQUIRE(rows.size() == replan::plannerRegistry().size() + 1);
+  CHECK(rows[0] == "id\tname\tkind\toptimal\tcapabilities\tparams\tsummary");
+  CHECK_THAT(rows[4], Catch::StartsWith("astar\tA*\tstatic\tyes\t-\t-\t"));
+  CHECK_THAT(rows[6], Catch::StartsWith("rtaa\tRTAA*\tdynamic\tno\tlearns-h\tlookahead=0"));
+  CHECK_THAT(rows[9], Catch::StartsWith("dstar-lite\tD* Lite\tdynamic\tyes\tincremental,rhs\t-\t"));
 }
 
 TEST_CASE("cli: solve with astar gives the scenario's optimal costs") { checkSolveMatchesOptimal("astar"); }
@@ -107,8 +106,19 @@ TEST_CASE("cli: solve with dijkstra gives the scenario's optimal costs") { check
 TEST_CASE("cli: solve runs every planner id over the whole scenario") {
   const auto scen = replan::loadScenario(kAssets + "/maps/ost003d.map.scen");
   for (const auto& p : replan::plannerRegistry()) {
-    const Run r = cli({"solve", "--map", kAssets + "/maps/ost003d.map", "--scen", kAssets + "/maps/ost003d.map.scen",
-                       "--planner", p.id});
+    std::vector<std::string> args = {"solve", "--map", kAssets + "/maps/ost003d.map", "--scen",
+                                     kAssets + "/maps/ost003d.map.scen", "--planner", p.id};
+    // Planners with a work bound (IDA*) get a small one: rows that hit it say inf.
+    bool bounded = false;
+    double factor = 1.0;
+    for (const auto& spec : p.params) {
+      if (spec.id == "max-expansions") {
+        args.insert(args.end(), {"--max-expansions", "20000"});
+        bounded = true;
+      }
+      if (spec.id == p.optimalityBound) factor = spec.defaultValue;
+    }
+    const Run r = cli(args);
     INFO(p.id << ": " << r.err);
     CHECK(r.code == 0);
     const auto rows = lines(r.out);
@@ -116,11 +126,13 @@ TEST_CASE("cli: solve runs every planner id over the whole scenario") {
     for (size_t i = 1; i < rows.size(); ++i) {
       const auto f = split(rows[i]);
       REQUIRE(f.size() == 6);
+      if (bounded && f[4] == "inf") continue;
       CHECK(f[4] != "inf");  // every query is solvable and the lookahead is unlimited by default
-      // BFS minimises the number of moves, which is the shortest length only without diagonals.
-      const bool shortest = p.optimal && p.id != "bfs";
-      if (shortest) CHECK(std::abs(std::stod(f[4]) - scen[i - 1].optimal) < 1e-4);
-      else CHECK(std::stod(f[4]) >= scen[i - 1].optimal - 1e-4);
+      const double cost = std::stod(f[4]), optimal = scen[i - 1].optimal;
+      if (p.optimal()) CHECK(std::abs(cost - optimal) < 1e-4);
+      else if (p.optimality == replan::Optimality::Bounded) CHECK(cost <= factor * optimal + 1e-4);
+      // Any-angle paths may be shorter than the grid optimum, never shorter than the straight line.
+      if (!p.optimal() && !p.has(replan::kCapAnyAngle)) CHECK(cost >= optimal - 1e-4);
     }
   }
 }

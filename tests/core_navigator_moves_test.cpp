@@ -25,7 +25,7 @@ struct PlannerSetup {
     return lookahead ? info->id + " (lookahead " + std::to_string(lookahead) + ")" : info->id;
   }
   // Returns shortest plans on its belief: the registry's optimal planners.
-  bool optimal() const { return info->optimal && lookahead == 0; }
+  bool optimal() const { return info->optimal() && lookahead == 0; }
 };
 
 // Every registry planner with its defaults; the lookahead planners also with small lookaheads.

@@ -754,7 +754,7 @@ TEST_CASE("navigator: freed cells are found in an unknown world too") {
     const bool through = std::find(trail.begin(), trail.end(), world.index(opened)) != trail.end();
     // Greedy best-first need not take it; RTAA*/LRTA* learned h values behind
     // the wall that a freed cell makes inadmissible, so they need not either.
-    if (info.optimal) CHECK(through);
+    if (info.optimal()) CHECK(through);
     CHECK(nav.belief().blocked(opened) == false);
   }
 }

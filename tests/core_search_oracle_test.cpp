@@ -143,7 +143,6 @@ TEST_CASE("a blocked or out-of-grid start or goal gives NoPath without crashing"
   g.setBlocked(Point{1, 1}, true);
   g.setBlocked(Point{3, 2}, true);
   for (const PlannerInfo& info : plannerRegistry()) {
-    if (info.id == "lpa" || info.id == "dstar-lite") continue;  // owned and tested by their author
     auto p = make(info.id);
     for (auto [s, t] : {std::pair{Point{1, 1}, Point{4, 3}}, std::pair{Point{0, 0}, Point{3, 2}},
                         std::pair{Point{1, 1}, Point{1, 1}}, std::pair{Point{-1, 0}, Point{4, 3}},

@@ -9,7 +9,7 @@
 #include "document.h"
 #include "oracle.h"
 #include "replan/generators.h"
-#include "pseudo_code.h"
+#include "replan/pseudo_code.h"
 #include "replan/map_io.h"
 #include "replan/registry.h"
 #include "run_controller.h"
@@ -133,22 +133,6 @@ TEST_CASE("maps that name no start/goal get a solvable pair: the far corners of 
   // The shipped random map (no sidecar, no .scen) opens with a reachable goal.
   const Document d = loadDocument(std::string(REPLAN_ASSETS_DIR) + "/maps/random100.map");
   REQUIRE(std::isfinite(oracle::shortestCost(d.grid, d.start, d.goal)));
-}
-
-TEST_CASE("every registry planner has pseudo-code with a line for expansions, paths and agent moves") {
-  for (const PlannerInfo& info : plannerRegistry()) {
-    INFO(info.id);
-    const PseudoCode& code = pseudoCodeFor(info.id);
-    REQUIRE(code.lines.size() > 5);
-    for (StepKind k : {StepKind::SearchStarted, StepKind::Expanded, StepKind::Generated, StepKind::PathFound,
-                       StepKind::NoPath, StepKind::Moved}) {
-      REQUIRE(code.line(k) >= 0);
-      REQUIRE(code.line(k) < static_cast<int>(code.lines.size()));
-    }
-    if (info.id == "rtaa" || info.id == "lrta") REQUIRE(code.line(StepKind::HeuristicUpdated) >= 0);
-  }
-  REQUIRE(pseudoCodeFor("dstar-lite").lines[static_cast<size_t>(pseudoCodeFor("dstar-lite").line(StepKind::Expanded))]
-              .find("U.Pop()") != std::string::npos);
 }
 
 TEST_CASE("the run controller narrates expansions in words and highlights the step's line") {

@@ -226,7 +226,7 @@ TEST_CASE("painting on the plan mid-run: known world repairs at once (D* Lite)")
   REQUIRE(nav->trueWorld().blocked(10, 5));
   REQUIRE(nav->belief().blocked(10, 5));                   // known world: told at once
   REQUIRE(h.app().pane(0).result().searches > searches);  // the repair counts as a search
-  REQUIRE(h.app().pane(0).lastStep() == ui::StepKind::WorldChanged);
+  REQUIRE(h.app().pane(0).lastStep() == StepKind::WorldChanged);
 
   h.app().setSpeed(1e6f);
   h.key(key::End);

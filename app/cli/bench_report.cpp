@@ -84,11 +84,11 @@ void writeMarkdown(std::ostream& out, const StudyConfig& config, const std::vect
     out << "\n";
   }
   // Ratios of means against Forward A*, the paper's baseline.
-  const std::string base = "forward-astar";
+  const std::string base = studyBaseline().id;
   bool haveBase = false;
   for (const std::string& id : config.planners) haveBase = haveBase || id == base;
   if (haveBase && config.planners.size() > 1) {
-    out << "### Ratio to Forward A* (expanded nodes / planning time)\n\n| planner |";
+    out << "### Ratio to " << studyBaseline().name << " (expanded nodes / planning time)\n\n| planner |";
     for (int size : config.sizes) out << " " << size << "x" << size << " |";
     out << "\n|---|";
     for (size_t i = 0; i < config.sizes.size(); ++i) out << "---:|";

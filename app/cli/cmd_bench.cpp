@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "load.h"
 #include "progress.h"
+#include "replan/registry.h"
 #include "replan/study.h"
 
 namespace replan::cli {
@@ -57,7 +58,7 @@ int cmdBench(int argc, char** argv) {
       .optional("replan", "invalidated|every-change",
                 "when the non-incremental planners search again after a sensed change", "invalidated")
       .flag("known", "the agent knows the world from the start (default: unknown, free-space assumption)")
-      .optional("planners", "ID,ID,...", "planners to compare", "forward-astar,rtaa,lrta,lpa,dstar-lite")
+      .optional("planners", "ID,ID,...", "planners to compare (default: every dynamic planner)", joinIds(dynamicPlannerIds()))
       .optional("format", "md|tsv", "md: the paper's three tables; tsv: planner size metric mean ci95 n", "md")
       .optional("plot", "FILE.png", "also draw the three metrics against grid size into a PNG")
       .optional("plot-size", "WxH", "size of the plot image", "1200x900");

@@ -22,6 +22,7 @@
 #include "offscreen.h"
 #include "png.h"
 #include "replan/map_io.h"
+#include "replan/registry.h"
 #include "replan/render/draw.h"
 #include "replan/world_changes.h"
 
@@ -208,7 +209,7 @@ int cmdRender(int argc, char** argv) {
   args.optional("map", "FILE", "MovingAI .map file (default: the built-in 24x16 demo map)")
       .optional("start", "X,Y", "start cell, x = column, y = row (required with --map; demo: 2,8)")
       .optional("goal", "X,Y", "goal cell (required with --map; demo: 21,8)")
-      .optional("planner", "ID[,ID...]", "planner id(s); 2 to 4 ids run side by side, stepped together", "dstar-lite")
+      .optional("planner", "ID[,ID...]", "planner id(s); 2 to 4 ids run side by side, stepped together", demoPlanner().id)
       .required("out", "DIR", "folder for frame_00000.png, frame_00001.png, ... (earlier frame_*.png there are removed)")
       .optional("size", "WxH", "image size in pixels", "800x800")
       .optional("every", "K", "one frame every K steps (a step = one expansion or one agent move)", "1")

@@ -1,5 +1,7 @@
 #include "replan/navigator.h"
 
+#include "replan/grid_geometry.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -136,6 +138,10 @@ void Navigator::finishPlanning() {
     phase_ = NavPhase::Unreachable;
     return;
   }
+  if (status == Status::WorkBound) {
+    phase_ = NavPhase::GaveUp;
+    return;
+  }
   // A lookahead-bounded search (RTAA*, LRTA*) cannot prove the goal
   // unreachable unless it exhausts the agent's region in one search; in a
   // small enclosure it would wander while its learned h rises. So at the
@@ -150,7 +156,10 @@ void Navigator::finishPlanning() {
       return;
     }
   }
-  plan_ = planner_.path();
+  // Segments (jump points, any-angle paths) are walked one cell at a time.
+  DensePath dense = densePath(belief_, planner_.path());
+  plan_ = std::move(dense.cells);
+  planCost_ = std::move(dense.cost);
   const Cell here = world_.index(agent_);
   if (plan_.empty() || plan_.front() != here)
     throw std::logic_error("planner " + std::string(planner_.id()) + " returned a path that does not start at the agent");
@@ -191,8 +200,7 @@ void Navigator::moveOnce() {
   }
   const Cell here = world_.index(agent_);
   const Cell next = plan_[planPos_ + 1];
-  const double cost = world_.edgeCost(here, next);
-  if (cost <= 0) {
+  if (world_.edgeCost(here, next) <= 0) {
     // The true world changed next to the agent after it last sensed
     // (setTrueCell). It looks again instead of walking into the obstacle.
     const std::vector<Cell> changed = sense();
@@ -202,7 +210,7 @@ void Navigator::moveOnce() {
       throw std::logic_error("navigator: kept a plan through a sensed obstacle");
     return;
   }
-  cost_ += cost;
+  cost_ += planCost_[planPos_ + 1] - planCost_[planPos_];
   agent_ = world_.point(next);
   trail_.push_back(next);
   ++moves_;
@@ -356,6 +364,7 @@ void Navigator::reachedWithoutMoving() {
     planner_.run();
   }
   plan_.assign(1, world_.index(agent_));
+  planCost_.assign(1, 0.0);
   planPos_ = 0;
   phase_ = NavPhase::Reached;
 }

@@ -1,5 +1,7 @@
 #include "replan/planner.h"
 
+#include "replan/grid_geometry.h"
+
 namespace replan {
 
 std::string_view statusName(Status s) {
@@ -9,6 +11,7 @@ std::string_view statusName(Status s) {
     case Status::Found: return "found";
     case Status::Partial: return "partial";
     case Status::NoPath: return "no-path";
+    case Status::WorkBound: return "work-bound";
   }
   return "?";
 }
@@ -21,6 +24,11 @@ std::string_view eventName(EventType t) {
     case EventType::HeuristicUpdated: return "heuristic-updated";
     case EventType::PathFound: return "path-found";
     case EventType::NoPath: return "no-path";
+    case EventType::Scanned: return "scanned";
+    case EventType::FrontiersMet: return "frontiers-met";
+    case EventType::IterationStarted: return "iteration-started";
+    case EventType::SolutionImproved: return "solution-improved";
+    case EventType::WorkBoundReached: return "work-bound-reached";
   }
   return "?";
 }
@@ -34,7 +42,12 @@ double Planner::pathCost() const {
   const std::vector<Cell> p = path();
   if (p.empty()) return kInf;
   double cost = 0.0;
-  for (size_t i = 1; i < p.size(); ++i) cost += problem_.grid->edgeCost(p[i - 1], p[i]);
+  const Grid& g = *problem_.grid;
+  for (size_t i = 1; i < p.size(); ++i) {
+    const double c = stepCost(g, g.point(p[i - 1]), g.point(p[i]));
+    if (c <= 0) return kInf;
+    cost += c;
+  }
   return cost;
 }
 

@@ -1,28 +1,18 @@
 #include "replan/registry.h"
 
-#include "factories.h"
+#include <stdexcept>
 
 namespace replan {
 
-namespace {
-ParamSpec lookaheadParam() {
-  return {"lookahead", "Lookahead", 0, 0, 1e6, true,
-          "expansions per search before the agent moves; 0 = unlimited (search to the goal)"};
-}
-}  // namespace
+#define REPLAN_PLANNER(describe) PlannerInfo describe();
+#include "planners/list.h"
+#undef REPLAN_PLANNER
 
 const std::vector<PlannerInfo>& plannerRegistry() {
   static const std::vector<PlannerInfo> registry = {
-      // BFS minimises the number of moves: shortest only on 4-connected unit grids.
-      {"bfs", "Breadth-First Search", PlannerKind::Static, false, {}, makeBfs},
-      {"dijkstra", "Dijkstra", PlannerKind::Static, true, {}, makeDijkstra},
-      {"best-first", "Greedy Best-First", PlannerKind::Static, false, {}, makeBestFirst},
-      {"astar", "A*", PlannerKind::Static, true, {}, makeAStar},
-      {"forward-astar", "Forward A*", PlannerKind::Dynamic, true, {}, makeForwardAStar},
-      {"rtaa", "RTAA*", PlannerKind::Dynamic, false, {lookaheadParam()}, makeRtaa},
-      {"lrta", "LRTA*", PlannerKind::Dynamic, false, {lookaheadParam()}, makeLrta},
-      {"lpa", "LPA*", PlannerKind::Dynamic, true, {}, makeLpa},
-      {"dstar-lite", "D* Lite", PlannerKind::Dynamic, true, {}, makeDStarLite},
+#define REPLAN_PLANNER(describe) describe(),
+#include "planners/list.h"
+#undef REPLAN_PLANNER
   };
   return registry;
 }
@@ -38,11 +28,69 @@ std::unique_ptr<Planner> makePlanner(std::string_view id) {
   return info ? info->make() : nullptr;
 }
 
+const PlannerInfo* describe(const Planner& planner) { return findPlanner(planner.id()); }
+
+std::string PlannerInfo::replanText() const {
+  if (has(kCapIncremental)) return has(kCapHasRhs) ? "repairs its plan, keeping g and rhs" : "repairs its plan";
+  if (has(kCapLearnsH)) return "searches again, keeping its learned h";
+  return "searches again from there";
+}
+
+namespace {
+const PlannerInfo& byId(std::string_view id) {
+  if (const PlannerInfo* p = findPlanner(id)) return *p;
+  throw std::logic_error("registry: no planner " + std::string(id));
+}
+}  // namespace
+
+const PlannerInfo& defaultPlanner() { return byId("astar"); }
+
+std::vector<std::string> defaultComparePlanners() { return {"astar", "dstar-lite", "lpa", "rtaa"}; }
+
+std::vector<std::string> dynamicPlannerIds() {
+  std::vector<std::string> ids;
+  for (const PlannerInfo& p : plannerRegistry())
+    if (p.kind == PlannerKind::Dynamic) ids.push_back(p.id);
+  return ids;
+}
+
+const PlannerInfo& studyBaseline() { return byId("forward-astar"); }
+
+const PlannerInfo& demoPlanner() { return byId("dstar-lite"); }
+
+std::string joinIds(const std::vector<std::string>& ids) {
+  std::string out;
+  for (const std::string& id : ids) out += (out.empty() ? "" : ",") + id;
+  return out;
+}
+
+ParamSpec lookaheadParam() {
+  return {"lookahead", "Lookahead", 0, 0, 1e6, true,
+          "expansions per search before the agent moves; 0 = unlimited (search to the goal)",
+          [](SearchOptions& o, double v) { o.lookahead = static_cast<int>(v); },
+          [](const SearchOptions& o) { return static_cast<double>(o.lookahead); }};
+}
+
+ParamSpec weightParam() {
+  return {"weight", "Weight", 1.5, 1.0, 100.0, false,
+          "f = g + weight x h; paths cost at most weight x the optimum (1 = A*)",
+          [](SearchOptions& o, double v) { o.weight = v; }, [](const SearchOptions& o) { return o.weight; }};
+}
+
+ParamSpec maxExpansionsParam() {
+  return {"max-expansions", "Max expansions", 1e7, 0, 1e12, true,
+          "expansions per search before the planner gives up (status work-bound); 0 = unlimited",
+          [](SearchOptions& o, double v) { o.maxExpansions = static_cast<uint64_t>(v); },
+          [](const SearchOptions& o) { return static_cast<double>(o.maxExpansions); }};
+}
+
 bool setParam(SearchOptions& options, std::string_view paramId, double value) {
-  if (paramId == "lookahead") {
-    options.lookahead = static_cast<int>(value);
-    return true;
-  }
+  for (const PlannerInfo& p : plannerRegistry())
+    for (const ParamSpec& spec : p.params)
+      if (spec.id == paramId) {
+        spec.set(options, value);
+        return true;
+      }
   return false;
 }
 

@@ -30,7 +30,7 @@ App::App(AppOptions options) : options_(std::move(options)) {
   configDir_ = options_.configDir.empty() ? defaultConfigDir() : options_.configDir;
   if (options_.persist) settings_ = loadSettings(settingsPath());
   RunConfig cfg;
-  cfg.plannerId = findPlanner(settings_.plannerId) ? settings_.plannerId : "astar";
+  cfg.plannerId = findPlanner(settings_.plannerId) ? settings_.plannerId : defaultPlanner().id;
   cfg.knownWorld = settings_.knownWorld;
   cfg.sensorRadius = settings_.sensorRadius;
   panes_.push_back(std::make_unique<Pane>());
@@ -514,13 +514,14 @@ void App::setPaneCount(int n) {
   n = std::clamp(n, 1, 4);
   if (n == paneCount()) return;
   resetRun();
-  static const char* defaults[] = {"astar", "dstar-lite", "lpa", "rtaa"};
+  const std::vector<std::string> defaults = defaultComparePlanners();
   while (paneCount() < n) {
     RunConfig c = panes_[0]->run.config();
     c.params.clear();
-    std::string id = defaults[paneCount()];
+    const size_t k = static_cast<size_t>(paneCount());
+    std::string id = defaults[k % defaults.size()];
     for (const auto& p : panes_)
-      if (p->run.config().plannerId == id) id = defaults[(paneCount() + 1) % 4];
+      if (p->run.config().plannerId == id) id = defaults[(k + 1) % defaults.size()];
     c.plannerId = id;
     panes_.push_back(std::make_unique<Pane>());
     panes_.back()->run.setConfig(c);

@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "app.h"
-#include "pseudo_code.h"
+#include "replan/pseudo_code.h"
 #include "replan/render/scene.h"
 #include "shortcuts.h"
 
@@ -339,7 +339,9 @@ void App::drawSidePanel(const render::Rect& area) {
 }
 
 void App::drawPseudoCode(const RunController& run) {
-  const PseudoCode& code = pseudoCodeFor(run.config().plannerId);
+  const PlannerInfo* info = findPlanner(run.config().plannerId);
+  if (!info) return;
+  const PseudoCode& code = info->pseudo;
   ImGui::TextDisabled("%s", code.title.c_str());
   const int hl = run.hasLastStep() ? code.line(run.lastStep()) : -1;
   ImDrawList* dl = ImGui::GetWindowDrawList();

@@ -27,7 +27,7 @@ SearchOptions RunConfig::searchOptions() const {
   o.heuristic = heuristic;
   o.tieBreak = tieBreak;
   if (const PlannerInfo* info = findPlanner(plannerId))
-    for (const ParamSpec& spec : info->params) replan::setParam(o, spec.id, param(spec));
+    for (const ParamSpec& spec : info->params) spec.set(o, param(spec));
   return o;
 }
 
@@ -187,16 +187,18 @@ std::string RunController::cellText(Cell c) const {
 void RunController::narrateEvents(const std::vector<Event>& events) {
   // An expansion and the Generated events that follow it form one sentence.
   std::string pending;
-  int generated = 0;
+  int generated = 0, scanned = 0;
   size_t raised = 0;
   Event lastRaise{};
   auto flush = [&] {
     if (!pending.empty()) {
+      if (scanned > 0) pending += "; jumps scanned " + std::to_string(scanned) + (scanned == 1 ? " cell" : " cells");
       if (generated > 0) pending += "; " + std::to_string(generated) + (generated == 1 ? " neighbour" : " neighbours") + " updated";
       note(pending);
       pending.clear();
     }
     generated = 0;
+    scanned = 0;
     if (raised > 0) {
       note("h raised on " + std::to_string(raised) + (raised == 1 ? " cell" : " cells") + " (e.g. " +
            cellText(lastRaise.cell) + " to h=" + render::formatValue(lastRaise.h) + ")");
@@ -225,11 +227,33 @@ void RunController::narrateEvents(const std::vector<Event>& events) {
         break;
       case EventType::PathFound:
         flush();
-        note("path found to " + cellText(e.cell) + ": cost " + render::formatValue(planner_->pathCost()));
+        // The event carries the cost: by the time the log is written the
+        // planner may have started its next repair.
+        note("path found to " + cellText(e.cell) + ": cost " + render::formatValue(e.g));
         break;
       case EventType::NoPath:
         flush();
         note("no path: the goal is unreachable on the known map");
+        break;
+      case EventType::Scanned:
+        ++scanned;
+        break;
+      case EventType::FrontiersMet:
+        flush();
+        note("the frontiers meet at " + cellText(e.cell) + ": a path of cost " + render::formatValue(e.g));
+        break;
+      case EventType::IterationStarted:
+        flush();
+        note("new iteration: depth-first search up to f = " + render::formatValue(e.g));
+        break;
+      case EventType::SolutionImproved:
+        flush();
+        note("solution of cost " + render::formatValue(e.g) + " (at most " + render::formatValue(e.h) +
+             " x optimal)");
+        break;
+      case EventType::WorkBoundReached:
+        flush();
+        note("gave up: the work bound of " + std::to_string(planner_->stats().expanded) + " expansions is spent");
         break;
     }
   }
@@ -258,11 +282,9 @@ bool RunController::relocateAgent(Point s) {
   const NavPhase phase = nav_->phase();
   const bool ok = guarded([&] { return nav_->relocateAgent(s); });
   if (ok) {
-    const bool learns = config_.plannerId == "rtaa" || config_.plannerId == "lrta";
-    const std::string how = planner_->incremental() ? " repairs its plan, keeping g and rhs"
-                            : learns                ? " searches again, keeping its learned h"
-                                                    : " searches again from there";
-    note("agent put on " + cellText(nav_->trueWorld().index(s)) + " (a new trajectory): " + displayName() + how);
+    const PlannerInfo* info = findPlanner(config_.plannerId);
+    const std::string how = info ? info->replanText() : "searches again from there";
+    note("agent put on " + cellText(nav_->trueWorld().index(s)) + " (a new trajectory): " + displayName() + " " + how);
   }
   afterStep(nav_->moves(), phase);  // moves restarted at 0: narrated as no move
   return ok;

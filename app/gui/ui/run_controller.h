@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "pseudo_code.h"
+#include "replan/pseudo_code.h"
 #include "replan/navigator.h"
 #include "replan/planner.h"
 #include "replan/registry.h"
@@ -20,7 +20,7 @@
 namespace replan::ui {
 
 struct RunConfig {
-  std::string plannerId = "astar";
+  std::string plannerId = defaultPlanner().id;
   std::vector<std::pair<std::string, double>> params;  // ParamSpec id -> value; missing = the spec's default
   std::optional<Heuristic> heuristic;                  // unset = default for the grid's connectivity
   TieBreak tieBreak = TieBreak::LargerG;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "replan/registry.h"
+
 namespace replan::ui {
 
 struct Settings {
@@ -16,7 +18,7 @@ struct Settings {
   int windowHeight = 900;
   float speed = 20.0f;         // expansions (or moves) per second
   int brush = 1;
-  std::string plannerId = "astar";
+  std::string plannerId = defaultPlanner().id;
   bool knownWorld = true;
   int sensorRadius = 1;
   bool showNumbers = true;

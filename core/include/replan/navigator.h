@@ -149,7 +149,8 @@ class Navigator {
   SearchOptions search_;
   NavigatorOptions options_;
   NavPhase phase_ = NavPhase::Planning;
-  std::vector<Cell> plan_;
+  std::vector<Cell> plan_;      // the planner's path, segments walked cell by cell
+  std::vector<double> planCost_;  // cost from plan_[0] to each plan_ cell (densePath)
   size_t planPos_ = 0;
   std::vector<Cell> trail_;
   uint64_t moves_ = 0;

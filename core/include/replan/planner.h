@@ -1,4 +1,4 @@
-// One interface for all nine planners. A planner searches on a Grid it is
+// One interface for every planner. A planner searches on a Grid it is
 // given (in navigation: the agent's belief), one expansion per step(), and
 // exposes its per-cell state and an event stream for visualisation.
 //
@@ -42,6 +42,11 @@ struct SearchOptions {
   NeighborOrder order;
   // RTAA*/LRTA*: expansions allowed per search; 0 = unlimited (the paper).
   int lookahead = 0;
+  // Weighted A*: f = g + weight * h (>= 1; paths cost at most weight x optimal).
+  double weight = 1.5;
+  // Planners whose work can explode (IDA*): expansions per search after which
+  // it ends in Status::WorkBound; 0 = unlimited.
+  uint64_t maxExpansions = 10'000'000;
 
   Heuristic heuristicFor(const Grid& g) const { return heuristic.value_or(defaultHeuristic(g.connectivity())); }
 };
@@ -59,8 +64,11 @@ enum class Status : uint8_t {
   Found,      // path() leads from the start to the goal
   Partial,    // lookahead exhausted: path() leads to the best frontier cell (RTAA*, LRTA*)
   NoPath,     // the goal is unreachable on the grid as the planner knows it
+  WorkBound,  // gave up: SearchOptions::maxExpansions spent without an answer
 };
-inline bool isDone(Status s) { return s == Status::Found || s == Status::Partial || s == Status::NoPath; }
+inline bool isDone(Status s) {
+  return s == Status::Found || s == Status::Partial || s == Status::NoPath || s == Status::WorkBound;
+}
 std::string_view statusName(Status s);
 
 enum CellFlag : uint8_t {
@@ -68,6 +76,9 @@ enum CellFlag : uint8_t {
   kClosed = 2,        // expanded in the current search
   kInconsistent = 4,  // g != rhs (LPA*, D* Lite)
   kOnPath = 8,        // on the current path()
+  kScanned = 16,      // passed over by a jump without being generated (JPS)
+  kReverse = 32,      // kOpen/kClosed belong to the backward search (bidirectional)
+  kMarked = 64,       // highlighted: the meeting cell (bidirectional), a jump point (JPS)
 };
 
 struct Key {
@@ -91,9 +102,15 @@ enum class EventType : uint8_t {
   Expanded,          // cell expanded; g/h its values
   Generated,         // cell inserted or re-prioritised in the open list
   HeuristicUpdated,  // RTAA*/LRTA*: h of cell raised to h
-  PathFound,         // cell = end of the path (goal, or frontier for Partial)
+  PathFound,         // cell = end of the path (goal, or frontier for Partial); g = its cost
   NoPath,
+  Scanned,           // JPS: a jump passed over cell (only recorded, never counted)
+  FrontiersMet,      // bidirectional: the frontiers touch at cell; g = the best path through it
+  IterationStarted,  // IDA*: a new depth-first iteration; g = its f threshold
+  SolutionImproved,  // anytime planners: a better solution; g = its cost, h = its bound (epsilon)
+  WorkBoundReached,  // SearchOptions::maxExpansions spent (Status::WorkBound)
 };
+inline constexpr size_t kEventTypes = 11;
 std::string_view eventName(EventType t);
 
 struct Event {
@@ -132,9 +149,13 @@ class Planner {
   Status status() const { return status_; }
 
   // Cells from the current start to the goal (Found) or to the frontier cell
-  // (Partial); empty otherwise.
+  // (Partial); empty otherwise. Consecutive cells are neighbours (a legal
+  // move) or, for jump and any-angle planners, the ends of a straight segment
+  // (grid_geometry.h: valid when its supercover holds no blocked cell, so it
+  // passes no wall and cuts no blocked corner).
   virtual std::vector<Cell> path() const = 0;
-  // Sum of edge costs along path() on the planner's grid; kInf if none.
+  // Sum of the costs along path() on the planner's grid: a move costs its
+  // edge cost, a segment its euclidean length; kInf if none or invalid.
   double pathCost() const;
 
   virtual CellView cellView(Cell c) const = 0;

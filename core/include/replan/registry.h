@@ -1,6 +1,11 @@
-// The single list of planners that the CLI and the GUI iterate.
+// The planner descriptors: the only place that knows a planner. The CLI, the
+// GUI, the narration, the benchmarks and the registry-wide tests read these
+// and nothing else, so a new planner is one file in core/src/planners/ (its
+// class or policy and its describe function) plus one line in
+// core/src/planners/list.h.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -8,38 +13,84 @@
 #include <vector>
 
 #include "replan/planner.h"
+#include "replan/pseudo_code.h"
 
 namespace replan {
 
-// A tunable parameter; `id` names the SearchOptions field it sets
-// (see setParam).
+// A tunable parameter. set/get reach the SearchOptions field it names, so
+// clients configure planners without knowing any of them.
 struct ParamSpec {
-  std::string id;
-  std::string name;
+  std::string id;    // CLI option name (--weight) and settings key
+  std::string name;  // display name
   double defaultValue;
   double min;
   double max;
   bool integer;
   std::string help;
+  void (*set)(SearchOptions&, double);
+  double (*get)(const SearchOptions&);
 };
 
 enum class PlannerKind : uint8_t { Static, Dynamic };
 
+// What the paths cost on a fully known map.
+enum class Optimality : uint8_t {
+  Optimal,  // always shortest
+  Bounded,  // at most a parameter (optimalityBound) times the shortest
+  None,     // valid, no bound
+};
+
+enum Capability : uint32_t {
+  kCapIncremental = 1,     // repairs after changes instead of searching again
+  kCapLearnsH = 2,         // keeps a learned heuristic across searches
+  kCapAnytime = 4,         // improves its solution over time
+  kCapAnyAngle = 8,        // paths are straight segments between any cells
+  kCapBidirectional = 16,  // two frontiers (kReverse marks the backward one)
+  kCapHasRhs = 32,         // per-cell view carries rhs and key
+  kCapJumps = 64,          // paths join jump points; kScanned marks passed cells
+  kCapEightOnly = 128,     // needs an 8-connected grid
+};
+
 struct PlannerInfo {
   std::string id;    // used by the CLI and the GUI, e.g. "dstar-lite"
   std::string name;  // display name, e.g. "D* Lite"
-  PlannerKind kind;
-  bool optimal;      // returns shortest paths on a fully known map
+  PlannerKind kind = PlannerKind::Static;
+  Optimality optimality = Optimality::None;
+  std::string optimalityBound;  // Bounded: the ParamSpec id of the factor, e.g. "weight"
+  uint32_t capabilities = 0;
+  std::string summary;  // one line for listings and tooltips
   std::vector<ParamSpec> params;
+  PseudoCode pseudo;
   std::function<std::unique_ptr<Planner>()> make;
+
+  bool optimal() const { return optimality == Optimality::Optimal; }
+  bool has(Capability c) const { return (capabilities & c) != 0; }
+  bool supports(Connectivity c) const { return !(has(kCapEightOnly) && c != Connectivity::Eight); }
+  // How a replan keeps earlier work, for narration ("repairs its plan, keeping g and rhs").
+  std::string replanText() const;
 };
 
 const std::vector<PlannerInfo>& plannerRegistry();
 // nullptr if unknown.
 const PlannerInfo* findPlanner(std::string_view id);
 std::unique_ptr<Planner> makePlanner(std::string_view id);  // nullptr if unknown
+// The descriptor of a planner object (by its id()); nullptr if unregistered.
+const PlannerInfo* describe(const Planner& planner);
 
-// Sets the SearchOptions field a ParamSpec names; false if unknown id.
+// Defaults that clients use instead of naming planners themselves.
+const PlannerInfo& defaultPlanner();                       // the GUI's first planner (A*)
+std::vector<std::string> defaultComparePlanners();          // compare mode's panes
+std::vector<std::string> dynamicPlannerIds();               // bench's default set
+const PlannerInfo& studyBaseline();                         // bench's ratio column base (Forward A*)
+const PlannerInfo& demoPlanner();                           // render's demo run (D* Lite)
+std::string joinIds(const std::vector<std::string>& ids);   // "a,b,c"
+
+// The shared parameters, for descriptors.
+ParamSpec lookaheadParam();
+ParamSpec weightParam();
+ParamSpec maxExpansionsParam();
+
+// Looks a parameter up over all planners; false if no planner has it.
 bool setParam(SearchOptions& options, std::string_view paramId, double value);
 
 }  // namespace replan

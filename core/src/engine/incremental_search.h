@@ -112,6 +112,7 @@ class IncrementalPlanner final : public Planner {
  private:
   // Initialize() of the papers: every g and rhs infinite, rhs(goal) = 0, U = {goal}.
   void initialize();
+  void noProblem();
   bool gridReshaped() const;
   // Brings k_m (D* Lite) or the open list's keys (LPA*) up to the current start.
   void syncStart();
@@ -155,6 +156,7 @@ class IncrementalPlanner final : public Planner {
   std::vector<uint32_t> closedList_;  // cells with kClosed set, unless it overflowed
   bool closedOverflow_ = false;
 
+  bool outside_ = false;  // the problem's start or goal is outside the grid
   uint32_t goalP_ = 0;
   Point keyedStart_;  // s_last: the start the keys were computed for
   uint32_t startP_ = 0;

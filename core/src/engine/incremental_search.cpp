@@ -33,18 +33,37 @@ void requireInside(const Grid& g, Point p, const char* what) {
 template <class Policy>
 void IncrementalPlanner<Policy>::reset(const Problem& problem) {
   if (problem.grid == nullptr) throw std::invalid_argument("planner reset without a grid");
-  requireInside(*problem.grid, problem.start, "start");
-  requireInside(*problem.grid, problem.goal, "goal");
+  outside_ = !problem.grid->inBounds(problem.start) || !problem.grid->inBounds(problem.goal);
   Planner::reset(problem);
 }
 
 template <class Policy>
 void IncrementalPlanner<Policy>::startSearch() {
   ++stats_.searches;
+  if (outside_) return noProblem();
   status_ = Status::Searching;
   emit(EventType::SearchStarted, problem_.grid->index(problem_.goal));
   initialize();
+  if (!free_[startP_] || !free_[goalP_]) {
+    // Nothing to search, as for every planner; the state stays valid for a
+    // repair once the cell is freed.
+    status_ = Status::NoPath;
+    emit(EventType::NoPath, kNoCell);
+    return;
+  }
   if (searchDone()) tryFinish();
+}
+
+// A start or goal outside the grid: NoPath, like every planner, and no state
+// (the views show nothing until the next reset).
+template <class Policy>
+void IncrementalPlanner<Policy>::noProblem() {
+  width_ = height_ = 0;
+  path_.clear();
+  pathBegin_ = 0;
+  status_ = Status::NoPath;
+  emit(EventType::SearchStarted, kNoCell);
+  emit(EventType::NoPath, kNoCell);
 }
 
 template <class Policy>
@@ -370,7 +389,7 @@ void IncrementalPlanner<Policy>::allCellFlags(std::span<uint8_t> out) const {
 
 template <class Policy>
 void IncrementalPlanner<Policy>::moveStart(Point s) {
-  if (status_ == Status::Idle || problem_.grid == nullptr) return Planner::moveStart(s);
+  if (status_ == Status::Idle || problem_.grid == nullptr || outside_) return Planner::moveStart(s);
   requireInside(*problem_.grid, s, "start");
   problem_.start = s;
   if (status_ != Status::Found) return;
@@ -389,6 +408,7 @@ template <class Policy>
 void IncrementalPlanner<Policy>::replan() {
   if (status_ == Status::Idle || problem_.grid == nullptr) return;
   ++stats_.searches;
+  if (outside_) return noProblem();
   status_ = Status::Searching;
   searchExpanded_ = 0;
   emit(EventType::SearchStarted, toUser(goalP_));
@@ -432,7 +452,7 @@ void IncrementalPlanner<Policy>::applyEdgeChange(uint32_t u, uint32_t v, Cost be
 // before it is updated.
 template <class Policy>
 void IncrementalPlanner<Policy>::cellsChanged(std::span<const Cell> cells) {
-  if (status_ == Status::Idle || problem_.grid == nullptr) return;
+  if (status_ == Status::Idle || problem_.grid == nullptr || outside_) return;
   const Grid& grid = *problem_.grid;
   if (gridReshaped()) {
     initialize();

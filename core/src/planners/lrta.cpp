@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "best_first_search.h"
-#include "factories.h"
-#include "learning_policy.h"
+#include "engine/best_first_search.h"
+#include "replan/registry.h"
+#include "engine/learning_policy.h"
 
 namespace replan {
 
@@ -77,6 +77,30 @@ class LrtaPlanner final : public search::BestFirstPlanner<search::LearningPolicy
 
 }  // namespace
 
-std::unique_ptr<Planner> makeLrta() { return std::make_unique<LrtaPlanner>(); }
+PlannerInfo describeLrta() {
+  using K = StepKind;
+  PlannerInfo info;
+  info.id = "lrta";
+  info.name = "LRTA*";
+  info.kind = PlannerKind::Dynamic;
+  info.optimality = Optimality::None;
+  info.capabilities = kCapLearnsH;
+  info.summary = "lookahead A*, then a Dijkstra backup of h over the expanded cells";
+  info.params = {lookaheadParam()};
+  PseudoCodeBuilder b("LRTA*");
+  b.line("procedure LRTA*(s_agent, goal, lookahead)")
+      .line("  A* from s_agent: OPEN <- {s_agent}", {K::SearchStarted})
+      .line("  repeat until goal is popped or lookahead cells expanded")
+      .line("    s <- OPEN.pop(); CLOSED <- CLOSED + {s}", {K::Expanded})
+      .line("    for each neighbour s': update g(s'), OPEN.insert(s')", {K::Generated})
+      .line("  if OPEN is empty: return no path", {K::NoPath})
+      .line("  for s in CLOSED, smallest h first (Dijkstra backup):")
+      .line("    h(s) <- min over s' of c(s,s') + h(s')", {K::HeuristicUpdated})
+      .line("  return path from s_agent down h to the frontier", {K::PathFound})
+      .agentLoop("path <- LRTA*(agent, goal, lookahead)");
+  info.pseudo = std::move(b).build();
+  info.make = [] { return std::make_unique<LrtaPlanner>(); };
+  return info;
+}
 
 }  // namespace replan
