@@ -2,6 +2,7 @@
 // on many seeded random grids of mixed size, density and connectivity.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -154,5 +155,58 @@ TEST_CASE("a blocked or out-of-grid start or goal gives NoPath without crashing"
       REQUIRE(p->pathCost() == kInf);
       REQUIRE(p->stats().expanded == 0);
     }
+  }
+}
+
+// What every registered planner promises by its descriptor, on the same
+// grids: Found exactly when the oracle reaches the goal, a valid path (straight
+// segments allowed for jump and any-angle planners), and the cost its
+// optimality says. IDA* and other work-bounded planners may stop in WorkBound
+// on the larger grids; that must be rare.
+TEST_CASE("every registered planner keeps its descriptor's promise against the oracle") {
+  const std::vector<Case> cases = makeCases();
+  for (const PlannerInfo& info : plannerRegistry()) {
+    auto planner = make(info.id);
+    double factor = 1.0;
+    for (const ParamSpec& s : info.params)
+      if (s.id == info.optimalityBound) factor = s.defaultValue;
+    const bool segments = info.has(kCapAnyAngle) || info.has(kCapJumps);
+    size_t checked = 0, bounded = 0;
+    for (const Case& c : cases) {
+      if (!info.supports(c.grid.connectivity())) continue;
+      INFO(info.id << " on " << describe(c));
+      SearchOptions o;
+      o.maxExpansions = 200'000;
+      planner->reset({&c.grid, c.start, c.goal, o});
+      const Status st = planner->run();
+      if (st == Status::WorkBound) {
+        ++bounded;
+        REQUIRE(planner->path().empty());
+        continue;
+      }
+      ++checked;
+      if (c.optimal == kInf) {
+        REQUIRE(st == Status::NoPath);
+        REQUIRE(planner->path().empty());
+        continue;
+      }
+      REQUIRE(st == Status::Found);
+      double cost = 0;
+      if (segments) REQUIRE(oracle::validSegmentPath(c.grid, planner->path(), c.start, c.goal, &cost));
+      else REQUIRE(oracle::validPath(c.grid, planner->path(), c.start, c.goal, &cost));
+      REQUIRE(planner->pathCost() == Approx(cost).margin(1e-6));
+      if (info.has(kCapAnyAngle)) {
+        REQUIRE(cost >= std::hypot(c.start.x - c.goal.x, c.start.y - c.goal.y) - 1e-6);
+        REQUIRE(cost <= c.optimal + 1e-6);
+      } else if (info.optimal()) {
+        REQUIRE(cost == Approx(c.optimal).margin(1e-6));
+      } else {
+        REQUIRE(cost >= c.optimal - 1e-6);
+        if (info.optimality == Optimality::Bounded) REQUIRE(cost <= factor * c.optimal + 1e-6);
+      }
+    }
+    INFO(info.id << ": " << checked << " checked, " << bounded << " stopped at the work bound");
+    REQUIRE(checked > 500);
+    REQUIRE(bounded * 20 <= checked);
   }
 }

@@ -72,9 +72,17 @@ std::vector<Point> segmentWalk(const Grid& g, Point a, Point b) {
 
 double euclidean(Point a, Point b) { return std::hypot(double(a.x - b.x), double(a.y - b.y)); }
 
+namespace {
+// A legal move between neighbours; 0 otherwise.
+double moveCost(const Grid& g, Point a, Point b) {
+  return adjacent(a, b) && g.inBounds(a) && g.inBounds(b) ? g.edgeCost(g.index(a), g.index(b)) : 0.0;
+}
+}  // namespace
+
 double stepCost(const Grid& g, Point a, Point b) {
-  if (adjacent(a, b)) return g.inBounds(a) && g.inBounds(b) ? g.edgeCost(g.index(a), g.index(b)) : 0.0;
+  if (const double c = moveCost(g, a, b); c > 0) return c;
   if (a == b) return 0.0;
+  // Also a diagonal neighbour on a 4-connected grid: an any-angle segment.
   return lineOfSight(g, a, b) ? euclidean(a, b) : 0.0;
 }
 
@@ -86,9 +94,9 @@ DensePath densePath(const Grid& g, const std::vector<Cell>& path) {
   for (size_t i = 1; i < path.size(); ++i) {
     const Point a = g.point(path[i - 1]), b = g.point(path[i]);
     const double base = out.cost.back();
-    if (adjacent(a, b)) {
+    if (const double c = moveCost(g, a, b); c > 0) {
       out.cells.push_back(path[i]);
-      out.cost.push_back(base + g.edgeCost(path[i - 1], path[i]));
+      out.cost.push_back(base + c);
       continue;
     }
     const std::vector<Point> walk = segmentWalk(g, a, b);

@@ -33,9 +33,9 @@ inline bool adjacent(Point a, Point b) {
   return (dx != 0 || dy != 0) && dx >= -1 && dx <= 1 && dy >= -1 && dy <= 1;
 }
 
-// The cost of going from a to b along a path() step: the edge cost for
-// neighbours (0 if not a legal move), the euclidean length for a segment with
-// line of sight, 0 for an invalid segment.
+// The cost of going from a to b along a path() step: the edge cost of a legal
+// move, else the euclidean length of a segment with line of sight (also a
+// diagonal neighbour on a 4-connected grid), else 0.
 double stepCost(const Grid& g, Point a, Point b);
 
 // path() expanded to single moves (every segment walked), and the cost along

@@ -1,7 +1,9 @@
-// The engine behind BFS, Dijkstra, Greedy Best-First, A*, Forward A*, RTAA*
-// and LRTA*: one best-first search, templated on a policy that fixes how the
-// open list is ordered, so the inner loop has no virtual calls and allocates
-// nothing once the vectors have grown.
+// The engine behind every single-frontier search (BFS, DFS, Dijkstra, Greedy
+// Best-First, A*, weighted A*, Forward A*, RTAA*, LRTA*, JPS, Theta*): one
+// best-first search, templated on a policy that fixes how the open list is
+// ordered and, optionally, how successors are generated (as warthog's
+// expansion policies do), so the inner loop has no virtual calls and
+// allocates nothing once the vectors have grown.
 //
 // Speed notes (this loop is what "A* expansions per second" measures):
 // - nodes are indexed by the cell of a copy of the grid padded with a
@@ -64,10 +66,48 @@ static_assert(sizeof(Node) == 16);
 //   kReopen   a closed cell reached more cheaply is opened again
 //   kLearned  h comes from a per-cell learned table (RTAA*, LRTA*)
 //   kBudget   SearchOptions::lookahead limits expansions per search
+// and may provide (absent means false):
+//   kLifo          open list is a stack (DFS); a cell is generated once
+//   kWeighted      priority g + SearchOptions::weight * h (weighted A*)
+//   kFarParents    a parent may be any cell, not just a neighbour (jumps,
+//                  any-angle): parents live in a per-cell array, and path()
+//                  joins them with straight segments
+//   kCustomExpand  the policy generates the successors, with a member
+//                    template <Heuristic H, class Search> void expand(Search& s, int32_t p)
+//                  that calls s.relax<H>(q, g, parent) for each (the engine
+//                  has popped p, marked it closed and counted it, and checks
+//                  for the end afterwards, as for every policy)
+//   kExtraFlags    the policy adds per-cell flags (e.g. kScanned) with a member
+//                    uint8_t extraFlags(const Search& s, int32_t p) const
+//   kEuclideanCosts g holds straight-line lengths (euclideanCost), shown
+//                  approximately instead of as a + b*sqrt(2)
+// Policy objects are members of the engine (a JPS policy keeps bit rows) and
+// may define these hooks, each called with the engine:
+//   void onGridPrepared(const Search&)             the padded copy was (re)built
+//   void onCellChanged(const Search&, int32_t p)   cellsChanged set free(p)
+//   void onSearchStarted(const Search&)            before the start is opened
+// The engine befriends its policy; the members a policy uses are grouped
+// under "for policies" below.
+namespace traits {
+template <class P> inline constexpr bool kLifo = requires { requires P::kLifo; };
+template <class P> inline constexpr bool kWeighted = requires { requires P::kWeighted; };
+template <class P> inline constexpr bool kFarParents = requires { requires P::kFarParents; };
+template <class P> inline constexpr bool kCustomExpand = requires { requires P::kCustomExpand; };
+template <class P> inline constexpr bool kExtraFlags = requires { requires P::kExtraFlags; };
+template <class P> inline constexpr bool kEuclideanCosts = requires { requires P::kEuclideanCosts; };
+}  // namespace traits
 
 template <class Policy>
 class BestFirstPlanner : public Planner {
   static constexpr bool kHeuristicPolicy = Policy::kUseH || Policy::kLearned;
+  static constexpr bool kLifo = traits::kLifo<Policy>;
+  static constexpr bool kOnce = Policy::kFifo || kLifo;  // a cell is generated once per search
+  static constexpr bool kWeighted = traits::kWeighted<Policy>;
+  static constexpr bool kFarParents = traits::kFarParents<Policy>;
+  static constexpr bool kCustomExpand = traits::kCustomExpand<Policy>;
+  static constexpr bool kExtraFlags = traits::kExtraFlags<Policy>;
+  static constexpr bool kEuclideanCosts = traits::kEuclideanCosts<Policy>;
+  friend Policy;
 
  public:
   explicit BestFirstPlanner(std::string_view id) : id_(id) {}
@@ -103,16 +143,19 @@ class BestFirstPlanner : public Planner {
     v.h = hValue(runtimeH(p));
     if (touched(p)) {
       const Node& n = nodes_[static_cast<size_t>(p)];
-      v.g = movesValue(n.g);
+      v.g = gValue(n.g);
       v.flags = static_cast<uint8_t>(n.meta & kPublicFlags);
     }
+    if constexpr (kExtraFlags) v.flags |= policy_.extraFlags(*this, p);
     return v;
   }
 
   uint8_t cellFlags(Cell c) const override {
     if (problem_.grid == nullptr || c < 0 || c >= width_ * height_) return 0;
     const int32_t p = toPadded(c);
-    return touched(p) ? static_cast<uint8_t>(nodes_[static_cast<size_t>(p)].meta & kPublicFlags) : 0;
+    uint8_t flags = touched(p) ? static_cast<uint8_t>(nodes_[static_cast<size_t>(p)].meta & kPublicFlags) : 0;
+    if constexpr (kExtraFlags) flags |= policy_.extraFlags(*this, p);
+    return flags;
   }
 
   void allCellFlags(std::span<uint8_t> out) const override {
@@ -125,6 +168,8 @@ class BestFirstPlanner : public Planner {
         const uint32_t meta = row[x].meta;
         dst[x] = (meta & ~0xFFu) == sidTag_ ? static_cast<uint8_t>(meta & kPublicFlags) : 0;
       }
+      if constexpr (kExtraFlags)
+        for (int x = 0; x < width_; ++x) dst[x] |= policy_.extraFlags(*this, padded(x, y));
     }
   }
 
@@ -135,8 +180,12 @@ class BestFirstPlanner : public Planner {
       resized(g);
       return;
     }
-    for (Cell c : cells)
-      if (c >= 0 && c < width_ * height_) free_[static_cast<size_t>(toPadded(c))] = g.blocked(c) ? 0 : 1;
+    for (Cell c : cells) {
+      if (c < 0 || c >= width_ * height_) continue;
+      const int32_t p = toPadded(c);
+      free_[static_cast<size_t>(p)] = g.blocked(c) ? 0 : 1;
+      if constexpr (requires { policy_.onCellChanged(*this, p); }) policy_.onCellChanged(*this, p);
+    }
   }
 
  protected:
@@ -148,6 +197,7 @@ class BestFirstPlanner : public Planner {
     nextSearchId();
     heap_.clear();
     fifo_.clear();
+    lifo_.clear();
     seq_ = 0;
     searchExpanded_ = 0;
     path_.clear();
@@ -170,10 +220,13 @@ class BestFirstPlanner : public Planner {
       fail();
       return;
     }
+    if constexpr (requires { policy_.onSearchStarted(*this); }) policy_.onSearchStarted(*this);
     Node& n = nodes_[static_cast<size_t>(startP_)];
     n.g = 0;
     n.meta = sidTag_ | kOpen;
+    if constexpr (kFarParents) parent_[static_cast<size_t>(startP_)] = startP_;
     if constexpr (Policy::kFifo) fifo_.push(startP_);
+    else if constexpr (kLifo) lifo_.push(startP_);
     else heap_.push(entryFor(startP_, 0, runtimeH(startP_)), nodes_.data());
     ++stats_.generated;
     if (recordEvents_) emit(EventType::Generated, grid.index(s), 0.0, hValue(runtimeH(startP_)));
@@ -194,6 +247,8 @@ class BestFirstPlanner : public Planner {
   void forEachOpen(F&& f) const {
     if constexpr (Policy::kFifo) {
       for (int32_t p : fifo_) f(p);
+    } else if constexpr (kLifo) {
+      for (int32_t p : lifo_) f(p);
     } else {
       for (const OpenEntry& e : heap_.entries()) f(e.cell);
     }
@@ -222,6 +277,7 @@ class BestFirstPlanner : public Planner {
   // A cost as a double: a + b * sqrt(2) exactly as LPA*/D* Lite show it,
   // approximately for values containing a euclidean distance.
   double hValue(FixedCost h) const { return heuristic_ == Heuristic::Euclidean ? approxValue(h) : movesValue(h); }
+  double gValue(FixedCost g) const { return kEuclideanCosts ? approxValue(g) : movesValue(g); }
 
   // Raises the learned h of p to h if that is higher; counts and reports it.
   void raiseH(int32_t p, FixedCost h) {
@@ -230,10 +286,85 @@ class BestFirstPlanner : public Planner {
     learnedStamp_[static_cast<size_t>(p)] = learnEpoch_;
     ++stats_.heuristicUpdates;
     if (recordEvents_)
-      emit(EventType::HeuristicUpdated, toUser(p), movesValue(nodes_[static_cast<size_t>(p)].g), hValue(h));
+      emit(EventType::HeuristicUpdated, toUser(p), gValue(nodes_[static_cast<size_t>(p)].g), hValue(h));
   }
 
   Cell toUser(int32_t p) const { return (p / paddedWidth_ - 1) * width_ + (p % paddedWidth_ - 1); }
+
+ public:
+  // --- for policies (padded cell indices) ----------------------------------
+  // The padded copy of the grid: 1 = free, with a blocked border.
+  const uint8_t* freeCells() const { return free_.data(); }
+  int32_t stride() const { return paddedWidth_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int32_t offset(unsigned d) const { return offset_[d]; }
+  FixedCost moveCost(unsigned d) const { return cost_[d]; }
+  bool eightConnected() const { return eight_; }
+  // Directions in SearchOptions::order (the first dirCount() of them).
+  unsigned dirAt(unsigned i) const { return order_[i]; }
+  unsigned dirCount() const { return dirCount_; }
+  // Bit d set for every legal move out of p (no corner cutting).
+  unsigned legalMoves(int32_t p) const {
+    const uint8_t* fr = free_.data() + p;
+    unsigned mask = 0;
+    for (unsigned d = 0; d < dirCount_; ++d) mask |= unsigned(fr[offset_[d]]) << d;
+    return eight_ ? kLegalMoves8[mask] : mask;
+  }
+  int32_t startCell() const { return startP_; }
+  int32_t goalCell() const { return goalP_; }
+  int32_t padded(int x, int y) const { return (y + 1) * paddedWidth_ + (x + 1); }
+  // p / stride() by multiply and shift (exact for p < 2^27, see prepareGrid).
+  int rowOf(int32_t p) const { return static_cast<int>((static_cast<uint64_t>(p) * rowMagic_) >> rowShift_); }
+  int columnOf(int32_t p) const { return p - rowOf(p) * paddedWidth_; }
+  FixedCost gOf(int32_t p) const { return nodes_[static_cast<size_t>(p)].g; }
+  bool closed(int32_t p) const { return touched(p) && (nodes_[static_cast<size_t>(p)].meta & kClosed); }
+  int32_t parentOf(int32_t p) const {
+    if constexpr (kFarParents) return parent_[static_cast<size_t>(p)];
+    else return p - offset_[nodes_[static_cast<size_t>(p)].parentDir()];
+  }
+  uint32_t searchId() const { return searchId_; }
+  bool recording() const { return recordEvents_; }
+  // Reports a cell a jump passed over (only while events are recorded).
+  void scanned(int32_t p) {
+    if (recordEvents_) emit(EventType::Scanned, toUser(p));
+  }
+
+  // Offers q the cost g with the given parent: opens it, or lowers its g, if
+  // g beats what it has (a closed cell only where the policy reopens). What
+  // the built-in neighbour loop does for each neighbour, for kCustomExpand
+  // policies; parent must be p itself or, with kFarParents, any cell.
+  template <Heuristic H>
+  void relax(int32_t q, FixedCost g, int32_t parent) {
+    Node& m = nodes_[static_cast<size_t>(q)];
+    const uint32_t meta = m.meta;
+    const bool fresh = (meta & ~0xFFu) != sidTag_;
+    if constexpr (kOnce) {
+      if (!fresh) return;
+    } else if constexpr (!Policy::kReopen) {
+      if (!fresh && (meta & kClosed)) return;
+    }
+    if (g >= (fresh ? kFixedInf : m.g)) return;
+    m.g = g;
+    const uint32_t was = fresh ? sidTag_ : meta;
+    unsigned dir = 0;
+    if constexpr (!kFarParents) {
+      while (dir < 8 && parent + offset_[dir] != q) ++dir;
+    }
+    m.meta = (was & ~(uint32_t{7} << kDirShift) & ~uint32_t{kClosed}) | ((dir & 7u) << kDirShift) | kOpen;
+    if constexpr (kFarParents) parent_[static_cast<size_t>(q)] = parent;
+    FixedCost h = 0;
+    if constexpr (kHeuristicPolicy) {
+      const int y = rowOf(q);
+      h = hAt<H>(q, q - y * paddedWidth_, y);
+    }
+    if constexpr (Policy::kFifo) fifo_.push(q);
+    else if constexpr (kLifo) lifo_.push(q);
+    else if (was & kOpen) heap_.update(entryFor(q, g, h), nodes_.data());
+    else heap_.push(entryFor(q, g, h), nodes_.data());
+    ++stats_.generated;
+    if (recordEvents_) emit(EventType::Generated, toUser(q), gValue(g), hValue(h));
+  }
 
  private:
   // Calls f.operator()<H>() with the search's heuristic as a constant.
@@ -260,6 +391,9 @@ class BestFirstPlanner : public Planner {
     if constexpr (Policy::kFifo) {
       p = fifo_.top();
       fifo_.pop();
+    } else if constexpr (kLifo) {
+      p = lifo_.top();
+      lifo_.pop();
     } else {
       p = heap_.top().cell;
       heap_.pop(nodes);
@@ -274,7 +408,12 @@ class BestFirstPlanner : public Planner {
     }
     ++stats_.expanded;
     ++searchExpanded_;
-    if (recordEvents_) emit(EventType::Expanded, toUser(p), movesValue(n.g), hValue(runtimeH(p)));
+    if (recordEvents_) emit(EventType::Expanded, toUser(p), gValue(n.g), hValue(runtimeH(p)));
+    if constexpr (kCustomExpand) {
+      policy_.template expand<H>(*this, p);
+      checkDone();
+      return;
+    }
 
     constexpr bool kCoords = kHeuristicPolicy && H != Heuristic::Zero;
     int x = 0, y = 0;
@@ -285,7 +424,10 @@ class BestFirstPlanner : public Planner {
     const unsigned legal = legalMoves(p);
     const FixedCost g0 = n.g;
     const uint32_t tag = sidTag_;
-    for (unsigned i = 0; i < dirCount_; ++i) {
+    for (unsigned k = 0; k < dirCount_; ++k) {
+      // A stack pops the last push first: push in reverse so the first
+      // neighbour in SearchOptions::order is explored first.
+      const unsigned i = kLifo ? dirCount_ - 1 - k : k;
       const unsigned d = order_[i];
       if (!((legal >> d) & 1u)) continue;
       const int32_t q = p + offset_[d];
@@ -294,7 +436,7 @@ class BestFirstPlanner : public Planner {
       // which would mispredict often.
       const uint32_t meta = m.meta;
       const bool fresh = (meta & ~0xFFu) != tag;
-      if constexpr (Policy::kFifo) {
+      if constexpr (kOnce) {
         if (!fresh) continue;  // generated before
       } else if constexpr (!Policy::kReopen) {
         if (!fresh & ((meta & kClosed) != 0)) continue;
@@ -304,17 +446,20 @@ class BestFirstPlanner : public Planner {
       m.g = ng;
       const uint32_t was = fresh ? tag : meta;
       m.meta = (was & ~(uint32_t{7} << kDirShift) & ~uint32_t{kClosed}) | (d << kDirShift) | kOpen;
+      if constexpr (kFarParents) parent_[static_cast<size_t>(q)] = p;
       FixedCost h = 0;
       if constexpr (kHeuristicPolicy) h = hAt<H>(q, x + kDirDx[d], y + kDirDy[d]);
       if constexpr (Policy::kFifo) {
         fifo_.push(q);
+      } else if constexpr (kLifo) {
+        lifo_.push(q);
       } else if (was & kOpen) {
         heap_.update(entryFor(q, ng, h), nodes);
       } else {
         heap_.push(entryFor(q, ng, h), nodes);
       }
       ++stats_.generated;
-      if (recordEvents_) emit(EventType::Generated, toUser(q), movesValue(ng), hValue(h));
+      if (recordEvents_) emit(EventType::Generated, toUser(q), gValue(ng), hValue(h));
     }
     checkDone();
   }
@@ -322,7 +467,8 @@ class BestFirstPlanner : public Planner {
   OpenEntry entryFor(int32_t p, FixedCost g, FixedCost h) {
     FixedCost f = 0;
     if constexpr (Policy::kUseG) f += g;
-    if constexpr (kHeuristicPolicy) f += h;
+    if constexpr (kWeighted) f += static_cast<FixedCost>(weight_ * static_cast<double>(h));
+    else if constexpr (kHeuristicPolicy) f += h;
     return {static_cast<uint64_t>(f), tieKey(g), seq_++, p};
   }
   // Smaller first; costs are non-negative.
@@ -334,6 +480,9 @@ class BestFirstPlanner : public Planner {
     if constexpr (Policy::kFifo) {
       if (fifo_.empty()) return fail();
       top = fifo_.top();
+    } else if constexpr (kLifo) {
+      if (lifo_.empty()) return fail();
+      top = lifo_.top();
     } else {
       if (heap_.empty()) return fail();
       top = heap_.top().cell;
@@ -348,7 +497,7 @@ class BestFirstPlanner : public Planner {
   }
 
   void finish(Status s, int32_t end) {
-    for (int32_t p = end;; p -= offset_[nodes_[static_cast<size_t>(p)].parentDir()]) {
+    for (int32_t p = end;; p = parentOf(p)) {
       nodes_[static_cast<size_t>(p)].meta |= kOnPath;
       path_.push_back(toUser(p));
       if (p == startP_) break;
@@ -356,7 +505,7 @@ class BestFirstPlanner : public Planner {
     std::reverse(path_.begin(), path_.end());
     onSearchFinished(end);
     status_ = s;
-    emit(EventType::PathFound, toUser(end), movesValue(nodes_[static_cast<size_t>(end)].g), hValue(runtimeH(end)));
+    emit(EventType::PathFound, toUser(end), gValue(nodes_[static_cast<size_t>(end)].g), hValue(runtimeH(end)));
   }
 
   template <Heuristic H>
@@ -367,17 +516,6 @@ class BestFirstPlanner : public Planner {
     return fixedHeuristic<H>(x - goalX_, y - goalY_);
   }
 
-  unsigned legalMoves(int32_t p) const {
-    const uint8_t* fr = free_.data() + p;
-    unsigned mask = 0;
-    for (unsigned d = 0; d < dirCount_; ++d) mask |= unsigned(fr[offset_[d]]) << d;
-    return eight_ ? kLegalMoves8[mask] : mask;
-  }
-
-
-  int32_t padded(int x, int y) const { return (y + 1) * paddedWidth_ + (x + 1); }
-  // p / paddedWidth_ by multiply and shift (exact for p < 2^27, see prepareGrid).
-  int rowOf(int32_t p) const { return static_cast<int>((static_cast<uint64_t>(p) * rowMagic_) >> rowShift_); }
   int32_t toPadded(Cell c) const { return padded(c % width_, c / width_); }
 
   void prepareGrid(const Grid& g) {
@@ -399,6 +537,7 @@ class BestFirstPlanner : public Planner {
       const uint8_t* row = src + static_cast<size_t>(y) * static_cast<size_t>(width_);
       for (int x = 0; x < width_; ++x) dst[x] = row[x] == 0;
     }
+    if constexpr (kFarParents) parent_.resize(n, -1);
     if (nodes_.size() != n) {
       nodes_.assign(n, Node{kFixedInf, -1, 0});
       searchId_ = 0;
@@ -409,6 +548,7 @@ class BestFirstPlanner : public Planner {
         learnEpoch_ = 0;
       }
     }
+    if constexpr (requires { policy_.onGridPrepared(*this); }) policy_.onGridPrepared(*this);
   }
 
   // The grid object changed size behind the planner's back: learned values
@@ -446,6 +586,7 @@ class BestFirstPlanner : public Planner {
       cost_[d] = d < 4 ? kStraight : kDiagonal;
     }
     heuristic_ = kHeuristicPolicy ? o.heuristicFor(grid) : Heuristic::Zero;
+    weight_ = o.weight;
     largerG_ = o.tieBreak == TieBreak::LargerG;
     budget_ = Policy::kBudget && o.lookahead > 0 ? static_cast<uint64_t>(o.lookahead) : 0;
   }
@@ -467,11 +608,15 @@ class BestFirstPlanner : public Planner {
   std::vector<Node> nodes_;
   IndexedHeap heap_;
   FifoQueue fifo_;
+  LifoStack lifo_;
+  std::vector<int32_t> parent_;  // kFarParents: the parent of every touched cell
+  Policy policy_;
   uint32_t searchId_ = 0, sidTag_ = 0;
   uint32_t seq_ = 0;
   uint64_t searchExpanded_ = 0;
   uint64_t budget_ = 0;
   Heuristic heuristic_ = Heuristic::Zero;
+  double weight_ = 1.0;
   bool largerG_ = true;
   int32_t startP_ = -1, goalP_ = -1;
   int goalX_ = 0, goalY_ = 0;

@@ -63,6 +63,17 @@ inline FixedCost fixedHeuristic(int dx, int dy) {
   else return 0;
 }
 
+// A straight segment of dx by dy cells: exact (a unit and b diagonal moves)
+// when it runs along one of the 8 directions, else its euclidean length
+// rounded down like the euclidean heuristic (any-angle planners).
+inline FixedCost segmentCost(int dx, int dy) {
+  dx = std::abs(dx);
+  dy = std::abs(dy);
+  if (dx == 0 || dy == 0) return FixedCost{dx + dy} * kStraight;
+  if (dx == dy) return FixedCost{dx} * kDiagonal;
+  return fixedHeuristic<Heuristic::Euclidean>(dx, dy);
+}
+
 inline FixedCost fixedHeuristic(Heuristic h, int dx, int dy) {
   switch (h) {
     case Heuristic::Manhattan: return fixedHeuristic<Heuristic::Manhattan>(dx, dy);

@@ -1,5 +1,6 @@
 // Open lists of the best-first search engine (best_first_search.h): a FIFO
-// queue for BFS and a binary min-heap with decrease-key for the others.
+// queue for BFS, a stack for DFS and a binary min-heap with decrease-key for
+// the others.
 #pragma once
 
 #include <cstdint>
@@ -106,6 +107,21 @@ class IndexedHeap {
   }
 
   std::vector<OpenEntry> heap_;
+};
+
+// DFS: the cell generated last leaves first; each cell enters once per search.
+class LifoStack {
+ public:
+  void clear() { cells_.clear(); }
+  bool empty() const { return cells_.empty(); }
+  int32_t top() const { return cells_.back(); }
+  void push(int32_t cell) { cells_.push_back(cell); }
+  void pop() { cells_.pop_back(); }
+  const int32_t* begin() const { return cells_.data(); }
+  const int32_t* end() const { return cells_.data() + cells_.size(); }
+
+ private:
+  std::vector<int32_t> cells_;
 };
 
 // BFS: cells in generation order; each cell enters once per search.
