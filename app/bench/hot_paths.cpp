@@ -67,6 +67,38 @@ void navigation(benchmark::State& state, const std::string& planner, int size, C
   state.counters["expansions/s"] = benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsRate);
 }
 
+// The protocol of Likhachev and Koenig's reference C implementation of D*
+// Lite ("D* Lite, final version", 4-connected): a seeded 25% random world,
+// start and goal in opposite corners, sensor 1 (the four neighbours), ties to
+// larger g, neighbours in the order right, down, left, up, a repair as soon as
+// a sensed cell differs, and the agent steps to the neighbour with the least
+// g + cost. Time per run includes building the planner and its first search,
+// as the reference's own timer does. Reference times on this machine class
+// (best of 3): ~0.7-1.1 ms at 100x100, 8 ms at 256, 39 ms at 512, 150 ms at 1024.
+void referenceProtocol(benchmark::State& state, const std::string& planner, int size) {
+  StudyConfig config;
+  config.connectivity = Connectivity::Four;
+  config.density = 0.25;
+  const StudyWorld world = makeStudyWorld(config, size, 0);
+  SearchOptions search;
+  search.tieBreak = TieBreak::LargerG;
+  search.order = NeighborOrder::parse("RDLU");
+  NavigatorOptions nav;
+  nav.sensorRadius = 1;
+  nav.replan = NavigatorOptions::Replan::EveryChange;
+  uint64_t expanded = 0, runs = 0;
+  for (auto _ : state) {
+    std::unique_ptr<Planner> p = makePlanner(planner);
+    Navigator navigator(world.grid, world.start, world.goal, *p, search, nav);
+    const NavigationResult r = navigator.run();
+    expanded += r.expanded;
+    ++runs;
+    benchmark::DoNotOptimize(r.cost);
+  }
+  state.counters["expanded/run"] = static_cast<double>(expanded) / static_cast<double>(runs ? runs : 1);
+  state.counters["expansions/s"] = benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsRate);
+}
+
 void parseMap(benchmark::State& state) {
   std::ifstream in(kAssets + "/maps/brc202d.map");
   std::stringstream text;
@@ -90,5 +122,9 @@ BENCHMARK_CAPTURE(navigation, dstar_lite_100, "dstar-lite", 100, Connectivity::F
 BENCHMARK_CAPTURE(navigation, lpa_100, "lpa", 100, Connectivity::Four)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(navigation, dstar_lite_1024, "dstar-lite", 1024, Connectivity::Four)->Unit(benchmark::kMillisecond);
 BENCHMARK(parseMap)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(referenceProtocol, dstar_lite_100, "dstar-lite", 100)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(referenceProtocol, dstar_lite_256, "dstar-lite", 256)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(referenceProtocol, dstar_lite_512, "dstar-lite", 512)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(referenceProtocol, dstar_lite_1024, "dstar-lite", 1024)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
