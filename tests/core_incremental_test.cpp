@@ -49,10 +49,14 @@ Point randomFree(const Grid& g, Rng& rng) {
   }
 }
 
+// LPA* is rooted at the start (g = distance from the start), D* Lite at the
+// goal (g = distance to the goal).
+bool rootedAtStart(const Planner& p) { return p.id() == "lpa"; }
+
 // The planner's answer on `grid` from `start` equals the oracle's: same
-// reachability and cost, a legal path, and along it (after the start, which
-// the optimized termination may leave overconsistent) g == rhs == the true
-// distance to the goal.
+// reachability and cost, a legal path, and along it (but for the search's
+// target, which the optimized termination may leave overconsistent: the start
+// for D* Lite, the goal for LPA*) g == rhs == the true distance from the root.
 // With exact = false (an inadmissible heuristic) only reachability and a
 // legal path are required.
 void checkAgainstOracle(const Planner& planner, const Grid& grid, Point start, Point goal, bool exact = true) {
@@ -72,13 +76,15 @@ void checkAgainstOracle(const Planner& planner, const Grid& grid, Point start, P
     return;
   }
   REQUIRE(near(cost, want));
-  REQUIRE(near(planner.cellView(path.front()).rhs, want));
-  const std::vector<double> toGoal = oracle::distancesFrom(grid, goal);
-  for (size_t i = 1; i < path.size(); ++i) {
+  const bool forward = rootedAtStart(planner);
+  REQUIRE(near(planner.cellView(forward ? path.back() : path.front()).rhs, want));
+  const std::vector<double> fromRoot = oracle::distancesFrom(grid, forward ? start : goal);
+  for (size_t i = 0; i < path.size(); ++i) {
+    if (i == (forward ? path.size() - 1 : 0)) continue;
     const CellView v = planner.cellView(path[i]);
     INFO("path cell " << i << " of " << path.size());
     REQUIRE(v.g == v.rhs);
-    REQUIRE(near(v.g, toGoal[static_cast<size_t>(path[i])]));
+    REQUIRE(near(v.g, fromRoot[static_cast<size_t>(path[i])]));
     REQUIRE(!(v.flags & kInconsistent));
     REQUIRE((v.flags & kOnPath));
   }
@@ -111,16 +117,12 @@ TEST_CASE("LPA* and D* Lite find shortest paths in one search", "[incremental]")
         auto fresh = makeFresh();
         fresh->reset({&grid, s, t, {}});
         fresh->run();
-        PlannerStats first{};
         for (const char* id : kIncremental) {
           auto p = make(id);
           p->reset({&grid, s, t, {}});
           p->run();
           checkAgainstOracle(*p, grid, s, t);
           if (fresh->status() == Status::Found) REQUIRE(near(p->pathCost(), fresh->pathCost()));
-          // One engine: on a single search LPA* and D* Lite do the same work.
-          if (first.searches == 0) first = p->stats();
-          else REQUIRE(p->stats() == first);
         }
       }
 }
@@ -401,7 +403,7 @@ TEST_CASE("Each step() of a repair is one expansion", "[incremental]") {
   }
 }
 
-TEST_CASE("LPA* re-keys its open list when the start moves", "[incremental]") {
+TEST_CASE("After the start moves, open keys are exact (LPA*) or lower bounds (D* Lite)", "[incremental]") {
   Grid grid = randomGrid(40, 40, 0.25, 9, Connectivity::Four);
   for (const char* id : kIncremental) {
     auto p = make(id);
@@ -444,4 +446,66 @@ TEST_CASE("Unknown-world navigation with LPA* and D* Lite reaches the goal when 
         REQUIRE(r.unreachable == std::isinf(best));
         if (r.reached) REQUIRE(r.cost >= best - 1e-9);
       }
+}
+
+// The paper's LPA* searches from the start: its first search is A* with the
+// same tie-breaking, cell for cell.
+TEST_CASE("LPA*'s first search expands what A* expands, in the same order", "[incremental]") {
+  size_t compared = 0;
+  for (TieBreak tie : {TieBreak::SmallerG, TieBreak::LargerG})
+    for (uint64_t seed = 1; seed <= test_scale::scaled(uint64_t{60}); ++seed) {
+      const Connectivity conn = seed % 2 ? Connectivity::Four : Connectivity::Eight;
+      const Grid grid = randomGrid(25 + int(seed % 11), 20 + int(seed % 7), 0.3 * double(seed % 4) / 3, seed, conn);
+      Rng rng(seed * 31);
+      const Point s = randomFree(grid, rng), t = randomFree(grid, rng);
+      SearchOptions o;
+      o.tieBreak = tie;
+      auto expandedCells = [&](const char* id) {
+        auto p = make(id);
+        p->setRecordEvents(true);
+        p->reset({&grid, s, t, o});
+        p->run();
+        std::vector<Cell> cells;
+        for (const Event& e : p->events())
+          if (e.type == EventType::Expanded) cells.push_back(e.cell);
+        return cells;
+      };
+      INFO("seed " << seed << (tie == TieBreak::SmallerG ? " smaller-g" : " larger-g"));
+      REQUIRE(expandedCells("lpa") == expandedCells("astar"));
+      ++compared;
+    }
+  REQUIRE(compared > 10);
+}
+
+// When the agent moves, LPA* changes its root (rhs(new) = 0, the old root
+// from its neighbours) and repairs; it does not search from scratch.
+TEST_CASE("LPA* repairs after the agent moves instead of searching afresh", "[incremental]") {
+  uint64_t repairs = 0, fresh = 0;
+  for (uint64_t seed = 1; seed <= test_scale::scaled(uint64_t{10}); ++seed) {
+    Grid grid = randomGrid(50, 50, 0.25, seed, Connectivity::Four);
+    Point start{0, 0};
+    const Point goal{49, 49};
+    grid.setBlocked(start, false);
+    grid.setBlocked(goal, false);
+    if (std::isinf(oracle::shortestCost(grid, start, goal))) continue;
+    auto p = make("lpa");
+    p->reset({&grid, start, goal, {}});
+    p->run();
+    for (int round = 0; round < 20 && p->path().size() > 2; ++round) {
+      start = grid.point(p->path()[1]);
+      p->moveStart(start);
+      const uint64_t before = p->stats().expanded;
+      p->replan();
+      p->run();
+      repairs += p->stats().expanded - before;
+      checkAgainstOracle(*p, grid, start, goal);
+      auto f = make("lpa");
+      f->reset({&grid, start, goal, {}});
+      f->run();
+      fresh += f->stats().expanded;
+    }
+  }
+  INFO("repairs expanded " << repairs << ", fresh searches " << fresh);
+  REQUIRE(repairs > 0);
+  REQUIRE(repairs != fresh);
 }

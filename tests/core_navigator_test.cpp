@@ -80,7 +80,12 @@ class ProbePlanner : public Planner {
     }
     return status_;
   }
-  std::vector<Cell> path() const override { return path_; }
+  // From the current start, as planner.h asks: the agent may have moved along it.
+  std::vector<Cell> path() const override {
+    if (path_.empty() || problem_.grid == nullptr) return path_;
+    const auto at = std::find(path_.begin(), path_.end(), problem_.grid->index(problem_.start));
+    return at == path_.end() ? std::vector<Cell>{} : std::vector<Cell>(at, path_.end());
+  }
   CellView cellView(Cell) const override { return {}; }
 
   std::vector<Cell> changedCells;

@@ -156,11 +156,19 @@ void Navigator::finishPlanning() {
       return;
     }
   }
+  const Cell here = world_.index(agent_);
+  if (planner_.incremental()) {
+    // Incremental planners give one move at a time from their g-values
+    // (nextCell); the whole path is built only when someone asks (plan()).
+    if (status == Status::Found && agent_ != goal_ && planner_.nextCell() == kNoCell)
+      throw std::logic_error("planner " + std::string(planner_.id()) + " reported Found without a next move");
+    phase_ = agent_ == goal_ ? NavPhase::Reached : NavPhase::Moving;
+    return;
+  }
   // Segments (jump points, any-angle paths) are walked one cell at a time.
   DensePath dense = densePath(belief_, planner_.path());
   plan_ = std::move(dense.cells);
   planCost_ = std::move(dense.cost);
-  const Cell here = world_.index(agent_);
   if (plan_.empty() || plan_.front() != here)
     throw std::logic_error("planner " + std::string(planner_.id()) + " returned a path that does not start at the agent");
   if (status == Status::Found && plan_.back() != world_.index(goal_))
@@ -199,22 +207,24 @@ void Navigator::moveOnce() {
     return;
   }
   const Cell here = world_.index(agent_);
-  const Cell next = plan_[planPos_ + 1];
+  const bool incremental = planner_.incremental();
+  const Cell next = nextPlanned();
+  if (next == kNoCell) throw std::logic_error("navigator: no next move while moving");
   if (world_.edgeCost(here, next) <= 0) {
     // The true world changed next to the agent after it last sensed
     // (setTrueCell). It looks again instead of walking into the obstacle.
     const std::vector<Cell> changed = sense();
     if (changed.empty()) throw std::logic_error("navigator: plan leads through a cell known to be blocked");
     applyChanges(changed);
-    if (phase_ == NavPhase::Moving && world_.edgeCost(here, plan_[planPos_ + 1]) <= 0)
+    if (phase_ == NavPhase::Moving && world_.edgeCost(here, nextPlanned()) <= 0)
       throw std::logic_error("navigator: kept a plan through a sensed obstacle");
     return;
   }
-  cost_ += planCost_[planPos_ + 1] - planCost_[planPos_];
+  cost_ += incremental ? world_.edgeCost(here, next) : planCost_[planPos_ + 1] - planCost_[planPos_];
   agent_ = world_.point(next);
   trail_.push_back(next);
   ++moves_;
-  ++planPos_;
+  if (!incremental) ++planPos_;
   {
     PlanningClock clock(planningMillis_);
     planner_.moveStart(agent_);
@@ -232,7 +242,7 @@ void Navigator::moveOnce() {
     applyChanges(changed);
     if (phase_ != NavPhase::Moving) return;
   }
-  if (planPos_ + 1 >= plan_.size()) beginReplan();  // a partial plan used up before the goal
+  if (!incremental && planPos_ + 1 >= plan_.size()) beginReplan();  // a partial plan used up before the goal
 }
 
 void Navigator::advance(bool wholeSearch) {
@@ -286,7 +296,14 @@ NavigationResult Navigator::result() const {
   return r;
 }
 
+Cell Navigator::nextPlanned() const {
+  if (planner_.incremental()) return planner_.nextCell();
+  return planPos_ + 1 < plan_.size() ? plan_[planPos_ + 1] : kNoCell;
+}
+
 std::vector<Cell> Navigator::plan() const {
+  if (planner_.incremental() && phase_ == NavPhase::Moving) return planner_.path();
+  if (planner_.incremental() && phase_ == NavPhase::Reached) return {world_.index(agent_)};
   if (plan_.empty()) return {};
   return {plan_.begin() + static_cast<std::ptrdiff_t>(planPos_), plan_.end()};
 }

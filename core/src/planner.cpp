@@ -51,6 +51,11 @@ double Planner::pathCost() const {
   return cost;
 }
 
+Cell Planner::nextCell() const {
+  const std::vector<Cell> p = path();
+  return p.size() >= 2 ? p[1] : kNoCell;
+}
+
 void Planner::moveStart(Point s) { problem_.start = s; }
 
 void Planner::cellsChanged(std::span<const Cell>) {}

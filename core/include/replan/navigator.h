@@ -138,6 +138,8 @@ class Navigator {
   // Takes the finished search's outcome: a plan to follow, or Unreachable.
   void finishPlanning();
   void moveOnce();
+  // The cell the agent moves to next while Moving; kNoCell if none.
+  Cell nextPlanned() const;
   // One unit of work; a whole search at once if wholeSearch.
   void advance(bool wholeSearch);
 

@@ -154,6 +154,9 @@ class Planner {
   // (grid_geometry.h: valid when its supercover holds no blocked cell, so it
   // passes no wall and cuts no blocked corner).
   virtual std::vector<Cell> path() const = 0;
+  // The cell after the start on path(), kNoCell if there is none: an agent's
+  // next move, which incremental planners give without building the path.
+  virtual Cell nextCell() const;
   // Sum of the costs along path() on the planner's grid: a move costs its
   // edge cost, a segment its euclidean length; kInf if none or invalid.
   double pathCost() const;

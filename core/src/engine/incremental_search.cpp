@@ -1,4 +1,4 @@
-#include "incremental_search.h"
+#include "engine/incremental_search.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -11,16 +11,10 @@ namespace {
 
 inline constexpr uint8_t kFlagMask = kClosed | kOnPath;
 
-// h as an exact cost; not used for the euclidean heuristic.
-Cost exactH(Heuristic h, int dx, int dy) {
-  const int lo = std::min(dx, dy), hi = std::max(dx, dy);
-  switch (h) {
-    case Heuristic::Manhattan: return {dx + dy, 0};
-    case Heuristic::Octile: return {hi - lo, lo};
-    case Heuristic::Chebyshev: return {hi, 0};
-    default: return {0, 0};
-  }
-}
+// a + b where a may be infinite (b never is).
+inline FixedCost plus(FixedCost a, FixedCost b) { return a == kFixedInf ? kFixedInf : a + b; }
+
+inline bool keyBefore(HeapKey a, HeapKey b) { return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2); }
 
 void requireInside(const Grid& g, Point p, const char* what) {
   if (!g.inBounds(p))
@@ -42,9 +36,9 @@ void IncrementalPlanner<Policy>::startSearch() {
   ++stats_.searches;
   if (outside_) return noProblem();
   status_ = Status::Searching;
-  emit(EventType::SearchStarted, problem_.grid->index(problem_.goal));
   initialize();
-  if (!free_[startP_] || !free_[goalP_]) {
+  emit(EventType::SearchStarted, toUser(rootP_));
+  if (!free_[rootP_] || !free_[targetP_]) {
     // Nothing to search, as for every planner; the state stays valid for a
     // repair once the cell is freed.
     status_ = Status::NoPath;
@@ -58,9 +52,8 @@ void IncrementalPlanner<Policy>::startSearch() {
 // (the views show nothing until the next reset).
 template <class Policy>
 void IncrementalPlanner<Policy>::noProblem() {
+  forgetPath();
   width_ = height_ = 0;
-  path_.clear();
-  pathBegin_ = 0;
   status_ = Status::NoPath;
   emit(EventType::SearchStarted, kNoCell);
   emit(EventType::NoPath, kNoCell);
@@ -69,39 +62,56 @@ void IncrementalPlanner<Policy>::noProblem() {
 template <class Policy>
 void IncrementalPlanner<Policy>::initialize() {
   const Grid& grid = *problem_.grid;
+  forgetPath();
+  clearClosed();
   width_ = grid.width();
   height_ = grid.height();
   stride_ = width_ + 2;
+  unsigned l = 0;
+  while ((1u << l) < static_cast<unsigned>(stride_)) ++l;
+  rowShift_ = 27 + l;
+  rowMagic_ = ((uint64_t{1} << rowShift_) + static_cast<uint64_t>(stride_) - 1) / static_cast<uint64_t>(stride_);
   eight_ = grid.connectivity() == Connectivity::Eight;
   dirCount_ = eight_ ? 8 : 4;
   for (size_t d = 0; d < 8; ++d) offset_[d] = kDirDy[d] * stride_ + kDirDx[d];
   const auto order = problem_.options.order.all();
   for (size_t i = 0; i < 8; ++i) order_[i] = static_cast<uint8_t>(order[i]);
   heuristic_ = problem_.options.heuristicFor(grid);
+  mayBeInconsistent_ = !isAdmissible(heuristic_, grid.connectivity());
 
   const size_t n = static_cast<size_t>(stride_) * static_cast<size_t>(height_ + 2);
   free_.assign(n, 0);
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) free_[padded(x, y)] = grid.blocked(x, y) ? 0 : 1;
-  g_.assign(n, Cost{});
-  rhs_.assign(n, Cost{});
-  flags_.assign(n, 0);
+  const uint8_t* src = grid.blockedBits().data();
+  for (int y = 0; y < height_; ++y) {
+    uint8_t* dst = free_.data() + padded(0, y);
+    const uint8_t* row = src + static_cast<size_t>(y) * static_cast<size_t>(width_);
+    for (int x = 0; x < width_; ++x) dst[x] = row[x] == 0;
+  }
+  // Same size: the arrays are reused, a new epoch makes every state stale.
+  if (st_.size() != n) {
+    st_.assign(n, CellState{kFixedInf, kFixedInf, IndexedHeap::kAbsent, 0});
+    flags_.assign(n, 0);
+    closedList_.clear();
+    closedOverflow_ = false;
+    epoch_ = 0;
+  }
+  if (++epoch_ == 0) {  // wrapped: make every old stamp invalid
+    for (CellState& s : st_) s.stamp = 0;
+    epoch_ = 1;
+  }
   deep_ = problem_.options.tieBreak == TieBreak::LargerG;
-  open_.reset(n, deep_);
-  closedList_.clear();
-  closedOverflow_ = false;
-  path_.clear();
-  pathBegin_ = 0;
+  open_.reset(deep_);
 
   zeroH_ = false;
   searchExpanded_ = 0;
-  kmA_ = kmB_ = 0;
-  kmD_ = 0.0;
+  km_ = 0;
   keyedStart_ = problem_.start;
   startP_ = padded(problem_.start.x, problem_.start.y);
-  goalP_ = padded(problem_.goal.x, problem_.goal.y);
-  rhs_[goalP_] = Cost{0, 0};
-  updateVertex(goalP_);
+  const uint32_t goalP = padded(problem_.goal.x, problem_.goal.y);
+  rootP_ = Policy::kForward ? startP_ : goalP;
+  targetP_ = Policy::kForward ? goalP : startP_;
+  touch(rootP_).rhs = 0;
+  updateVertex(rootP_);
 }
 
 template <class Policy>
@@ -123,90 +133,105 @@ void IncrementalPlanner<Policy>::useZeroHeuristic(bool on) {
 
 template <class Policy>
 void IncrementalPlanner<Policy>::rekeyOpenList() {
-  stats_.generated += open_.rekeyAll([this](uint32_t p) { return keyFor(p); },
-                                     [this](uint32_t p, Key k) {
-                                       if (recordEvents_) emit(EventType::Generated, toUser(p), k.k2, cellView(toUser(p)).h);
-                                     });
+  stats_.generated += open_.rekeyAll(
+      st_.data(), [this](uint32_t p) { return keyFor(p); },
+      [this](uint32_t p, HeapKey k) {
+        if (recordEvents_) emit(EventType::Generated, toUser(p), value(k.k2), hView(p));
+      });
+}
+
+// h towards the search's target: the goal (LPA*), or the start the keys were
+// computed for, s_last (D* Lite).
+template <class Policy>
+FixedCost IncrementalPlanner<Policy>::hOf(uint32_t p) const {
+  const int y = rowOf(p), x = int(p) - y * stride_;
+  const Point t = Policy::kForward ? problem_.goal : keyedStart_;
+  return search::fixedHeuristic(heuristic_, x - 1 - t.x, y - 1 - t.y);
+}
+
+// The h a cell shows: to the goal (LPA*) or to the current start (D* Lite).
+template <class Policy>
+double IncrementalPlanner<Policy>::hView(uint32_t p) const {
+  const int y = rowOf(p) - 1, x = int(p) - (y + 1) * stride_ - 1;
+  const Point t = Policy::kForward ? problem_.goal : problem_.start;
+  return heuristicValue(heuristic_, x - t.x, y - t.y);
 }
 
 template <class Policy>
-Key IncrementalPlanner<Policy>::keyFor(uint32_t p) const {
-  const Cost m = rhs_[p] < g_[p] ? rhs_[p] : g_[p];
-  if (!m.finite()) return {};
-  if (zeroH_) return {m.value(), m.value()};
-  const int y = int(p) / stride_ - 1, x = int(p) % stride_ - 1;
-  const int dx = std::abs(x - keyedStart_.x), dy = std::abs(y - keyedStart_.y);
-  const double k2 = m.value();
-  if (heuristic_ == Heuristic::Euclidean) return {k2 + heuristicValue(heuristic_, dx, dy) + kmD_, k2};
-  const Cost h = exactH(heuristic_, dx, dy);
-  const int64_t a = int64_t(m.a) + h.a + kmA_, b = int64_t(m.b) + h.b + kmB_;
-  return {double(a) + double(b) * kSqrt2, k2};
+HeapKey IncrementalPlanner<Policy>::keyFor(uint32_t p) const {
+  const FixedCost m = std::min(g(p), rhs(p));
+  if (m == kFixedInf) return {uint64_t(kFixedInf), uint64_t(kFixedInf)};
+  if (zeroH_) return {uint64_t(m), uint64_t(m)};
+  return {uint64_t(m + hOf(p) + km_), uint64_t(m)};
 }
 
 template <class Policy>
 void IncrementalPlanner<Policy>::syncStart() {
   const Point s = problem_.start;
   if (s == keyedStart_) return;
-  if constexpr (Policy::kUsesKm) {
-    const int dx = std::abs(s.x - keyedStart_.x), dy = std::abs(s.y - keyedStart_.y);
-    if (heuristic_ == Heuristic::Euclidean) {
-      kmD_ += heuristicValue(heuristic_, dx, dy);
-    } else {
-      const Cost h = exactH(heuristic_, dx, dy);
-      kmA_ += h.a;
-      kmB_ += h.b;
-    }
-  }
+  const uint32_t next = padded(s.x, s.y);
+  if constexpr (Policy::kUsesKm) km_ += search::fixedHeuristic(heuristic_, s.x - keyedStart_.x, s.y - keyedStart_.y);
   keyedStart_ = s;
-  startP_ = padded(s.x, s.y);
-  if constexpr (!Policy::kUsesKm) rekeyOpenList();
+  startP_ = next;
+  if constexpr (Policy::kForward) {
+    // The root moves: rhs(new root) = 0, the old root's rhs from its neighbours.
+    const uint32_t old = rootP_;
+    rootP_ = next;
+    touch(next).rhs = 0;
+    updateVertex(next);
+    touch(old).rhs = lowestRhs(old);
+    updateVertex(old);
+  } else {
+    targetP_ = next;
+  }
 }
 
 template <class Policy>
 void IncrementalPlanner<Policy>::updateVertex(uint32_t s) {
-  if (!(g_[s] == rhs_[s])) {
-    const Key k = keyFor(s);
-    const bool over = rhs_[s] < g_[s];
-    if (open_.contains(s)) {
-      const IndexedHeap::Entry& e = open_.entryOf(s);
-      if (k.k1 == e.k1 && k.k2 == e.k2 && over == bool(e.over)) return;
-      open_.update(s, k, over);
+  CellState& c = touch(s);
+  if (c.g != c.rhs) {
+    const HeapKey k = keyFor(s);
+    const bool over = c.rhs < c.g;
+    if (c.heapPos != IndexedHeap::kAbsent) {
+      const IndexedHeap::Entry& e = open_.entryAt(c.heapPos);
+      if (e.k1 == k.k1 && e.k2x == open_.k2xFor(k, over) && bool(e.over) == over) return;
+      open_.update(st_.data(), s, k, over);
     } else {
-      open_.push(s, k, over);
+      open_.push(st_.data(), s, k, over);
     }
     ++stats_.generated;
-    if (recordEvents_) emit(EventType::Generated, toUser(s), k.k2, cellView(toUser(s)).h);
-  } else if (open_.contains(s)) {
-    open_.remove(s);
+    if (recordEvents_) emit(EventType::Generated, toUser(s), value(k.k2), hView(s));
+  } else if (c.heapPos != IndexedHeap::kAbsent) {
+    open_.remove(st_.data(), s);
   }
 }
 
 template <class Policy>
-Cost IncrementalPlanner<Policy>::lowestRhs(uint32_t s) const {
+FixedCost IncrementalPlanner<Policy>::lowestRhs(uint32_t s) const {
   const unsigned legal = legalMoves(s);
-  Cost best;
+  FixedCost best = kFixedInf;
   for (int i = 0; i < dirCount_; ++i) {
     const unsigned d = order_[static_cast<size_t>(i)];
     if (!((legal >> d) & 1u)) continue;
-    const Cost c = g_[s + offset_[d]] + moveCost(d);
+    const FixedCost c = plus(g(s + offset_[d]), moveCost(d));
     if (c < best) best = c;
   }
   return best;
 }
 
 // The loop condition of ComputeShortestPath, negated. Classic order: stop
-// when U.TopKey() >= key(start) and the start is not underconsistent. Deep
+// when U.TopKey() >= key(target) and the target is not underconsistent. Deep
 // order: the same, except that on a tie in k1 only an underconsistent top
-// keeps the search going (an overconsistent vertex with the start's k1
-// cannot lower the start's cost: it would reach the start at >= that cost).
+// keeps the search going (an overconsistent vertex with the target's k1
+// cannot lower the target's cost: it would reach it at >= that cost).
 template <class Policy>
 bool IncrementalPlanner<Policy>::searchDone() const {
-  if (g_[startP_] < rhs_[startP_]) return false;
+  if (g(targetP_) < rhs(targetP_)) return false;
   if (open_.empty()) return true;
-  const Key ks = keyFor(startP_);
+  const HeapKey kt = keyFor(targetP_);
   const IndexedHeap::Entry& top = open_.topEntry();
-  if (deep_ && top.k1 == ks.k1) return top.over;
-  return !(Key{top.k1, top.k2} < ks);
+  if (deep_ && top.k1 == kt.k1) return top.over;
+  return !keyBefore(open_.keyOf(top), kt);
 }
 
 template <class Policy>
@@ -218,17 +243,17 @@ Status IncrementalPlanner<Policy>::step() {
     const uint32_t u = open_.top();
     if constexpr (Policy::kUsesKm) {
       // A key computed before k_m grew is only a lower bound: refresh it first.
-      const Key kOld = open_.topKey(), kNew = keyFor(u);
-      if (kOld < kNew) {
-        open_.update(u, kNew, open_.topEntry().over);
+      const HeapKey kOld = open_.keyOf(open_.topEntry()), kNew = keyFor(u);
+      if (keyBefore(kOld, kNew)) {
+        open_.update(st_.data(), u, kNew, open_.topEntry().over);
         ++stats_.generated;
-        if (recordEvents_) emit(EventType::Generated, toUser(u), kNew.k2, cellView(toUser(u)).h);
+        if (recordEvents_) emit(EventType::Generated, toUser(u), value(kNew.k2), hView(u));
         continue;
       }
     }
     expand(u);
     // With a consistent heuristic no vertex is expanded more than twice per search.
-    if (!zeroH_ && ++searchExpanded_ > 2 * flags_.size()) useZeroHeuristic();
+    if (!zeroH_ && ++searchExpanded_ > 2 * st_.size()) useZeroHeuristic();
     break;
   }
   if (searchDone()) tryFinish();
@@ -238,99 +263,162 @@ Status IncrementalPlanner<Policy>::step() {
 template <class Policy>
 void IncrementalPlanner<Policy>::expand(uint32_t u) {
   ++stats_.expanded;
+  forgetPath();
   if (!(flags_[u] & kClosed)) {
     flags_[u] |= kClosed;
     if (closedList_.size() < std::max<size_t>(1024, flags_.size() / 16)) closedList_.push_back(u);
     else closedOverflow_ = true;
   }
   const unsigned legal = legalMoves(u);
-  if (rhs_[u] < g_[u]) {
+  CellState& cu = st_[u];  // in the open list, so current
+  if (cu.rhs < cu.g) {
     // Overconsistent: settle g and lower the rhs of the neighbours.
-    g_[u] = rhs_[u];
-    open_.remove(u);
-    if (recordEvents_) emit(EventType::Expanded, toUser(u), g_[u].value(), cellView(toUser(u)).h);
+    cu.g = cu.rhs;
+    open_.popTop(st_.data());  // u is the top: step() expands U.Top()
+    if (recordEvents_) emit(EventType::Expanded, toUser(u), value(cu.g), hView(u));
+    const FixedCost gu = cu.g;
     for (int i = 0; i < dirCount_; ++i) {
       const unsigned d = order_[static_cast<size_t>(i)];
       if (!((legal >> d) & 1u)) continue;
       const uint32_t s = u + offset_[d];
-      if (s != goalP_) {
-        const Cost c = g_[u] + moveCost(d);
-        if (c < rhs_[s]) rhs_[s] = c;
+      if (s != rootP_) {
+        const FixedCost c = gu + moveCost(d);
+        CellState& cs = touch(s);
+        if (c < cs.rhs) cs.rhs = c;
       }
       updateVertex(s);
     }
   } else {
     // Underconsistent: forget g; neighbours whose rhs came from u look again.
-    const Cost gOld = g_[u];
-    g_[u] = Cost{};
-    if (recordEvents_) emit(EventType::Expanded, toUser(u), kInf, cellView(toUser(u)).h);
+    const FixedCost gOld = cu.g;
+    cu.g = kFixedInf;
+    if (recordEvents_) emit(EventType::Expanded, toUser(u), kInf, hView(u));
     for (int i = 0; i < dirCount_; ++i) {
       const unsigned d = order_[static_cast<size_t>(i)];
       if (!((legal >> d) & 1u)) continue;
       const uint32_t s = u + offset_[d];
-      if (s != goalP_ && rhs_[s] == gOld + moveCost(d)) rhs_[s] = lowestRhs(s);
+      if (s != rootP_ && rhs(s) == gOld + moveCost(d)) touch(s).rhs = lowestRhs(s);
       updateVertex(s);
     }
     updateVertex(u);
   }
 }
 
-// With a consistent heuristic the walk of path() always reaches the goal
+// With a consistent heuristic the walk of path() always reaches the root
 // here. An inconsistent one (manhattan, 8-connected) can stop the search with
-// stale g-values next to the start, or keep re-expanding vertices for a long
+// stale g-values next to the target, or keep re-expanding vertices for a long
 // time; then the rest of this search runs with h = 0 (see useZeroHeuristic).
 template <class Policy>
 bool IncrementalPlanner<Policy>::tryFinish() {
-  const bool found = free_[startP_] && rhs_[startP_].finite();
+  const bool found = free_[targetP_] && rhs(targetP_) != kFixedInf;
   status_ = found ? Status::Found : Status::NoPath;
-  refreshPath();
-  if (found && path_.empty() && !zeroH_ && !open_.empty()) {
-    status_ = Status::Searching;
-    useZeroHeuristic();
-    return false;
+  forgetPath();
+  if (found && mayBeInconsistent_ && !zeroH_ && !open_.empty()) {
+    ensurePath();
+    if (walk_.empty()) {
+      status_ = Status::Searching;
+      forgetPath();
+      useZeroHeuristic();
+      return false;
+    }
   }
-  if (found) emit(EventType::PathFound, toUser(goalP_), rhs_[startP_].value(), cellView(toUser(goalP_)).h);
-  else emit(EventType::NoPath, kNoCell);
+  const uint32_t goalP = Policy::kForward ? targetP_ : rootP_;
+  if (found && recordEvents_) emit(EventType::PathFound, toUser(goalP), value(rhs(targetP_)), hView(goalP));
+  else if (!found) emit(EventType::NoPath, kNoCell);
   return true;
 }
 
-// path(): from the current start, always to the neighbour s' minimising
-// c(s, s') + g(s'), the first in SearchOptions::order on ties.
+// path(): along g from the start to the goal. D* Lite walks from the start,
+// always to the neighbour s' minimising c(s, s') + g(s'), the first in
+// SearchOptions::order on ties; LPA* walks the same way from the goal back to
+// its root and reverses. g must fall strictly along the walk (it does on
+// consistent cells), which also rules out cycles through stale values.
 template <class Policy>
-void IncrementalPlanner<Policy>::refreshPath() {
-  for (size_t k = pathBegin_; k < path_.size(); ++k) flags_[toPadded(path_[k])] &= static_cast<uint8_t>(~kOnPath);
-  path_.clear();
-  pathBegin_ = 0;
+void IncrementalPlanner<Policy>::ensurePath() const {
+  if (walkFresh_) return;
+  walkFresh_ = true;
+  walk_.clear();
+  walkBegin_ = 0;
   if (status_ != Status::Found) return;
-  uint32_t cur = padded(problem_.start.x, problem_.start.y);
+  uint32_t cur = Policy::kForward ? targetP_ : padded(problem_.start.x, problem_.start.y);
   if (!free_[cur]) return;
-  path_.push_back(toUser(cur));
-  // g must fall strictly along the walk (it does on consistent cells), which
-  // also rules out cycles through stale values.
-  double bound = rhs_[cur].value();
-  while (cur != goalP_) {
+  walk_.push_back(toUser(cur));
+  FixedCost bound = rhs(cur);
+  while (cur != rootP_) {
     const unsigned legal = legalMoves(cur);
-    Cost best;
+    FixedCost best = kFixedInf;
     uint32_t next = cur;
     for (int i = 0; i < dirCount_; ++i) {
       const unsigned d = order_[static_cast<size_t>(i)];
       if (!((legal >> d) & 1u)) continue;
-      const Cost c = g_[cur + offset_[d]] + moveCost(d);
+      const FixedCost c = plus(g(cur + offset_[d]), moveCost(d));
       if (c < best) {
         best = c;
         next = cur + offset_[d];
       }
     }
-    const double g = g_[next].value();
-    if (!best.finite() || !(g < bound)) {  // g-values not (yet) repaired around this start
-      path_.clear();
+    const FixedCost gn = g(next);
+    if (best == kFixedInf || !(gn < bound)) {  // g-values not (yet) repaired around here
+      walk_.clear();
       return;
     }
-    bound = g;
+    bound = gn;
     cur = next;
-    path_.push_back(toUser(cur));
+    walk_.push_back(toUser(cur));
   }
-  for (Cell c : path_) flags_[toPadded(c)] |= kOnPath;
+  if constexpr (Policy::kForward) {
+    std::reverse(walk_.begin(), walk_.end());
+    // The agent may have moved along the path since the search: start there.
+    const Cell s = toUser(padded(problem_.start.x, problem_.start.y));
+    const auto at = std::find(walk_.begin(), walk_.end(), s);
+    if (at == walk_.end()) {
+      walk_.clear();
+      return;
+    }
+    walkBegin_ = static_cast<size_t>(at - walk_.begin());
+  }
+  for (size_t k = walkBegin_; k < walk_.size(); ++k) flags_[toPadded(walk_[k])] |= kOnPath;
+}
+
+template <class Policy>
+void IncrementalPlanner<Policy>::forgetPath() {
+  if (!walkFresh_) return;
+  for (size_t k = walkBegin_; k < walk_.size(); ++k) flags_[toPadded(walk_[k])] &= static_cast<uint8_t>(~kOnPath);
+  walk_.clear();
+  walkBegin_ = 0;
+  walkFresh_ = false;
+}
+
+template <class Policy>
+std::vector<Cell> IncrementalPlanner<Policy>::path() const {
+  if (status_ != Status::Found || problem_.grid == nullptr) return {};
+  ensurePath();
+  return {walk_.begin() + static_cast<std::ptrdiff_t>(walkBegin_), walk_.end()};
+}
+
+template <class Policy>
+Cell IncrementalPlanner<Policy>::nextCell() const {
+  if (status_ != Status::Found || problem_.grid == nullptr) return kNoCell;
+  if (Policy::kForward || walkFresh_) {
+    ensurePath();
+    return walkBegin_ + 1 < walk_.size() ? walk_[walkBegin_ + 1] : kNoCell;
+  }
+  // D* Lite: the first step of the walk, without the rest.
+  const uint32_t cur = padded(problem_.start.x, problem_.start.y);
+  if (cur == rootP_ || !free_[cur]) return kNoCell;
+  const unsigned legal = legalMoves(cur);
+  FixedCost best = kFixedInf;
+  uint32_t next = cur;
+  for (int i = 0; i < dirCount_; ++i) {
+    const unsigned d = order_[static_cast<size_t>(i)];
+    if (!((legal >> d) & 1u)) continue;
+    const FixedCost c = plus(g(cur + offset_[d]), moveCost(d));
+    if (c < best) {
+      best = c;
+      next = cur + offset_[d];
+    }
+  }
+  return best != kFixedInf && g(next) < rhs(cur) ? toUser(next) : kNoCell;
 }
 
 template <class Policy>
@@ -349,14 +437,16 @@ CellView IncrementalPlanner<Policy>::cellView(Cell c) const {
   CellView v;
   if (status_ == Status::Idle || problem_.grid == nullptr || c < 0 || c >= width_ * height_) return v;
   const uint32_t p = toPadded(c);
-  v.g = g_[p].value();
-  v.rhs = rhs_[p].value();
-  v.h = heuristicValue(heuristic_, c % width_ - problem_.start.x, c / width_ - problem_.start.y);
-  if (open_.contains(p)) {
-    v.key = open_.keyOf(p);
+  v.g = value(g(p));
+  v.rhs = value(rhs(p));
+  v.h = hView(p);
+  if (inOpen(p)) {
+    const HeapKey k = open_.keyOf(open_.entryAt(st_[p].heapPos));
+    v.key = {value(FixedCost(k.k1)), value(FixedCost(k.k2))};
     v.flags |= kOpen;
   }
-  if (!(g_[p] == rhs_[p])) v.flags |= kInconsistent;
+  if (g(p) != rhs(p)) v.flags |= kInconsistent;
+  ensurePath();
   v.flags |= flags_[p] & kFlagMask;
   return v;
 }
@@ -364,10 +454,11 @@ CellView IncrementalPlanner<Policy>::cellView(Cell c) const {
 template <class Policy>
 uint8_t IncrementalPlanner<Policy>::cellFlags(Cell c) const {
   if (status_ == Status::Idle || problem_.grid == nullptr || c < 0 || c >= width_ * height_) return 0;
+  ensurePath();
   const uint32_t p = toPadded(c);
   uint8_t flags = flags_[p] & kFlagMask;
-  if (open_.contains(p)) flags |= kOpen;
-  if (!(g_[p] == rhs_[p])) flags |= kInconsistent;
+  if (inOpen(p)) flags |= kOpen;
+  if (g(p) != rhs(p)) flags |= kInconsistent;
   return flags;
 }
 
@@ -376,12 +467,16 @@ void IncrementalPlanner<Policy>::allCellFlags(std::span<uint8_t> out) const {
   if (status_ == Status::Idle || problem_.grid == nullptr ||
       out.size() != static_cast<size_t>(width_) * static_cast<size_t>(height_))
     return Planner::allCellFlags(out);
+  ensurePath();
   for (int y = 0; y < height_; ++y) {
     uint8_t* dst = out.data() + static_cast<size_t>(y) * static_cast<size_t>(width_);
     for (uint32_t x = 0, p = padded(0, y); x < static_cast<uint32_t>(width_); ++x, ++p) {
       uint8_t flags = flags_[p] & kFlagMask;
-      if (open_.contains(p)) flags |= kOpen;
-      if (!(g_[p] == rhs_[p])) flags |= kInconsistent;
+      const CellState& s = st_[p];
+      if (s.stamp == epoch_) {
+        if (s.heapPos != IndexedHeap::kAbsent) flags |= kOpen;
+        if (s.g != s.rhs) flags |= kInconsistent;
+      }
       dst[x] = flags;
     }
   }
@@ -392,16 +487,16 @@ void IncrementalPlanner<Policy>::moveStart(Point s) {
   if (status_ == Status::Idle || problem_.grid == nullptr || outside_) return Planner::moveStart(s);
   requireInside(*problem_.grid, s, "start");
   problem_.start = s;
-  if (status_ != Status::Found) return;
+  if (status_ != Status::Found || !walkFresh_) return forgetPath();
   // The agent usually steps along path(): the walk from there is the rest of it.
   const Cell c = problem_.grid->index(s);
-  for (size_t k = pathBegin_; k < path_.size() && k < pathBegin_ + 8; ++k) {
-    if (path_[k] != c) continue;
-    for (size_t j = pathBegin_; j < k; ++j) flags_[toPadded(path_[j])] &= static_cast<uint8_t>(~kOnPath);
-    pathBegin_ = k;
+  for (size_t k = walkBegin_; k < walk_.size() && k < walkBegin_ + 8; ++k) {
+    if (walk_[k] != c) continue;
+    for (size_t j = walkBegin_; j < k; ++j) flags_[toPadded(walk_[j])] &= static_cast<uint8_t>(~kOnPath);
+    walkBegin_ = k;
     return;
   }
-  refreshPath();
+  forgetPath();
 }
 
 template <class Policy>
@@ -411,36 +506,36 @@ void IncrementalPlanner<Policy>::replan() {
   if (outside_) return noProblem();
   status_ = Status::Searching;
   searchExpanded_ = 0;
-  emit(EventType::SearchStarted, toUser(goalP_));
   if (gridReshaped()) {
     initialize();
   } else {
     useZeroHeuristic(false);
     syncStart();
     clearClosed();
-    refreshPath();  // Searching: clears the old path
+    forgetPath();
   }
+  emit(EventType::SearchStarted, toUser(rootP_));
   if (searchDone()) tryFinish();
 }
 
 template <class Policy>
-Cost IncrementalPlanner<Policy>::edge(uint32_t from, uint32_t to) const {
+FixedCost IncrementalPlanner<Policy>::edge(uint32_t from, uint32_t to) const {
   const int32_t delta = int32_t(to) - int32_t(from);
   const unsigned legal = legalMoves(from);
   for (int d = 0; d < dirCount_; ++d)
-    if (offset_[static_cast<size_t>(d)] == delta) return ((legal >> d) & 1u) ? moveCost(unsigned(d)) : Cost{};
-  return Cost{};
+    if (offset_[static_cast<size_t>(d)] == delta) return ((legal >> d) & 1u) ? moveCost(unsigned(d)) : kFixedInf;
+  return kFixedInf;
 }
 
 // The edge-cost update of D* Lite's main loop for the directed edge (u, v).
 template <class Policy>
-void IncrementalPlanner<Policy>::applyEdgeChange(uint32_t u, uint32_t v, Cost before, Cost after) {
-  if (u != goalP_) {
+void IncrementalPlanner<Policy>::applyEdgeChange(uint32_t u, uint32_t v, FixedCost before, FixedCost after) {
+  if (u != rootP_) {
     if (after < before) {
-      const Cost c = after + g_[v];
-      if (c < rhs_[u]) rhs_[u] = c;
-    } else if (rhs_[u].finite() && rhs_[u] == before + g_[v]) {
-      rhs_[u] = lowestRhs(u);
+      const FixedCost c = plus(g(v), after);
+      if (c < rhs(u)) touch(u).rhs = c;
+    } else if (rhs(u) != kFixedInf && before != kFixedInf && rhs(u) == plus(g(v), before)) {
+      touch(u).rhs = lowestRhs(u);
     }
   }
   updateVertex(u);
@@ -467,6 +562,7 @@ void IncrementalPlanner<Policy>::cellsChanged(std::span<const Cell> cells) {
     if (free_[p] != (grid.blocked(c) ? 0 : 1)) flipped.push_back(p);
   }
   if (flipped.empty()) return;
+  forgetPath();
   std::sort(flipped.begin(), flipped.end());
   flipped.erase(std::unique(flipped.begin(), flipped.end()), flipped.end());
 
@@ -497,7 +593,7 @@ void IncrementalPlanner<Policy>::cellsChanged(std::span<const Cell> cells) {
     return std::pair<uint32_t, uint32_t>{lo, lo + uint32_t(up[e & 3])};
   };
 
-  std::vector<Cost> before(edges.size());
+  std::vector<FixedCost> before(edges.size());
   for (size_t i = 0; i < edges.size(); ++i) {
     const auto [lo, hi] = ends(edges[i]);
     before[i] = edge(lo, hi);
@@ -505,7 +601,7 @@ void IncrementalPlanner<Policy>::cellsChanged(std::span<const Cell> cells) {
   for (uint32_t p : flipped) free_[p] ^= 1;
   for (size_t i = 0; i < edges.size(); ++i) {
     const auto [lo, hi] = ends(edges[i]);
-    const Cost after = edge(lo, hi);
+    const FixedCost after = edge(lo, hi);
     if (after == before[i]) continue;
     applyEdgeChange(lo, hi, before[i], after);
     applyEdgeChange(hi, lo, before[i], after);

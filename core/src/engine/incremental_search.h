@@ -1,46 +1,52 @@
 // The engine behind LPA* and D* Lite: one incremental search (Koenig &
-// Likhachev's ComputeShortestPath, optimized version) rooted at the goal and
-// searching towards the agent, templated on a policy that fixes how the open
-// list follows a moving start:
-//   D* Lite (kUsesKm)  adds h(s_last, s_start) to k_m, old keys stay valid lower
-//                      bounds and are refreshed lazily when they reach the top;
-//   LPA*     (!kUsesKm) recomputes every key in the open list and rebuilds the
-//                      heap before the next repair.
-// Both are the same code otherwise, so a single search gives identical results.
+// Likhachev's ComputeShortestPath, optimized version), templated on a policy
+// that fixes which end is the root and how the open list follows the agent:
+//   D* Lite (!kForward, kUsesKm)  rooted at the goal, searching towards the
+//            agent; when the agent moves k_m grows by h(s_last, s_start), old
+//            keys stay lower bounds and are refreshed lazily at the top.
+//   LPA*     (kForward)  rooted at the agent, searching towards the goal, g
+//            the distance from the start (the paper's LPA*). When the agent
+//            moves the root changes: rhs(new root) = 0 and the old root takes
+//            its rhs from its neighbours, two vertex updates that the next
+//            repair propagates (a change of the edges from a virtual source).
 //
-// Representation, chosen for exactness and memory (<= 22 bytes per cell plus
-// 24 bytes per open-list entry):
-// - g and rhs are Cost pairs a + b*sqrt(2) in integers, so equal path costs
-//   reached along different routes are bit-identical: the g == rhs tests and
-//   the key ties are exact, and no 1-ulp differences ripple through repairs.
-//   Keys (k1, k2) are doubles computed from exact integers too (except with
-//   the euclidean heuristic, whose h is irrational).
+// Representation, for speed and memory (26 bytes per cell plus 24 bytes per
+// open-list entry):
+// - g and rhs are exact FixedCost integers (fixed_cost.h, shared with the
+//   best-first engine): equal path costs along different routes are equal
+//   integers, so the g == rhs tests and key ties are exact and compare as
+//   single integer comparisons. Keys are (k1, k2) integers as well, the
+//   euclidean heuristic rounded down as in the best-first engine.
+// - a cell's g, rhs and heap position sit together with a stamp; state is
+//   valid only where the stamp matches the planner's epoch, so a reset reuses
+//   the arrays without clearing them (grids of the same size).
 // - cells are indexed in a copy of the grid padded with a blocked border, so
 //   neighbour tests need no bounds checks; legal moves come from an 8-bit mask
 //   of free neighbours through a table (no corner cutting).
+// - the path is not built after a repair: path() and the flags walk it on
+//   demand, and nextCell() gives the agent's next move from the g-values
+//   (D* Lite: one look at the start's neighbours).
 //
 // Tie-breaking on equal k1 follows SearchOptions::tieBreak:
 //   SmallerG  the papers' order: smaller k2 first, then FIFO.
 //   LargerG   (default, like A*'s larger-g-first): underconsistent vertices
 //             first (smaller k2 first among them), then overconsistent ones
-//             with larger k2 first (deeper, towards the agent), then FIFO.
+//             with larger k2 first (deeper, towards the target), then FIFO.
 // Plain "larger k2 first" would be wrong: an underconsistent vertex whose
-// stale g still supports the start has the start's k1 and a smaller k2, and
+// stale g still supports the target has the target's k1 and a smaller k2, and
 // must be processed before the search may stop. With underconsistent vertices
 // first it is, and every overconsistent vertex is still expanded with its
 // final g (a better route would show as a strictly smaller k1, h being
-// consistent). On an open 4-connected grid this turns the first search from a
-// sweep of the whole plateau of equal k1 into a straight dive to the agent.
+// consistent).
 //
 // Counting (planner.h): every vertex popped and processed, over- or
 // underconsistent, is one expansion and one step(); a key change or insertion
-// in the open list (UpdateVertex, D* Lite's lazy key refresh, LPA*'s re-key
-// on a start move) is one generation.
+// in the open list (UpdateVertex, D* Lite's lazy key refresh) is one generation.
 //
 // Termination is the optimized one: the loop ends once the top key is not
-// below the start's key and the start is not underconsistent, so the start
+// below the target's key and the target is not underconsistent, so the target
 // itself may stay overconsistent (g = inf, rhs = its cost); every other cell
-// of path() has g == rhs == its distance to the goal.
+// of path() has g == rhs == its distance from the root.
 //
 // The guarantees (at most two expansions per vertex and search, exact costs)
 // need a consistent heuristic. With an inconsistent one (manhattan on an
@@ -50,39 +56,28 @@
 #pragma once
 
 #include <array>
-#include <climits>
 #include <cstdint>
 #include <span>
 #include <string_view>
 #include <vector>
 
-#include "incremental_heap.h"
-#include "legal_moves.h"
+#include "engine/fixed_cost.h"
+#include "engine/incremental_heap.h"
+#include "engine/legal_moves.h"
 #include "replan/planner.h"
 
 namespace replan::incremental {
 
-// An exact path cost a + b*sqrt(2): a unit moves, b diagonal moves.
-struct Cost {
-  static constexpr int32_t kInfA = INT32_MAX;
-  int32_t a = kInfA;
-  int32_t b = 0;
-
-  bool finite() const { return a != kInfA; }
-  double value() const { return finite() ? double(a) + double(b) * kSqrt2 : kInf; }
-  friend bool operator==(const Cost&, const Cost&) = default;
-  friend Cost operator+(Cost x, Cost y) { return x.finite() && y.finite() ? Cost{x.a + y.a, x.b + y.b} : Cost{}; }
-  friend bool operator<(const Cost& x, const Cost& y) { return x.value() < y.value(); }
-};
-
+using search::FixedCost;
+using search::kFixedInf;
 
 struct LpaPolicy {
-  static constexpr bool kUsesKm = false;
+  static constexpr bool kForward = true, kUsesKm = false;
   static constexpr std::string_view kId = "lpa";
 };
 
 struct DStarLitePolicy {
-  static constexpr bool kUsesKm = true;
+  static constexpr bool kForward = false, kUsesKm = true;
   static constexpr std::string_view kId = "dstar-lite";
 };
 
@@ -95,9 +90,8 @@ class IncrementalPlanner final : public Planner {
 
   void reset(const Problem& problem) override;
   Status step() override;
-  std::vector<Cell> path() const override {
-    return {path_.begin() + static_cast<std::ptrdiff_t>(pathBegin_), path_.end()};
-  }
+  std::vector<Cell> path() const override;
+  Cell nextCell() const override;
   CellView cellView(Cell c) const override;
   uint8_t cellFlags(Cell c) const override;
   void allCellFlags(std::span<uint8_t> out) const override;
@@ -110,11 +104,11 @@ class IncrementalPlanner final : public Planner {
   void startSearch() override;
 
  private:
-  // Initialize() of the papers: every g and rhs infinite, rhs(goal) = 0, U = {goal}.
+  // Initialize() of the papers: every g and rhs infinite, rhs(root) = 0, U = {root}.
   void initialize();
   void noProblem();
   bool gridReshaped() const;
-  // Brings k_m (D* Lite) or the open list's keys (LPA*) up to the current start.
+  // Brings the search up to the current start: k_m (D* Lite), the root (LPA*).
   void syncStart();
   bool searchDone() const;
   void useZeroHeuristic(bool on = true);
@@ -122,50 +116,75 @@ class IncrementalPlanner final : public Planner {
   bool tryFinish();
   void expand(uint32_t u);
   void updateVertex(uint32_t s);
-  Cost lowestRhs(uint32_t s) const;
-  Key keyFor(uint32_t p) const;
-  void refreshPath();
+  FixedCost lowestRhs(uint32_t s) const;
+  HeapKey keyFor(uint32_t p) const;
+  FixedCost hOf(uint32_t p) const;
+  double hView(uint32_t p) const;
+  // The walk of path() into walk_ (root end last for LPA*); marks kOnPath.
+  void ensurePath() const;
+  void forgetPath();
   void clearClosed();
-  Cost edge(uint32_t from, uint32_t to) const;
-  void applyEdgeChange(uint32_t u, uint32_t v, Cost before, Cost after);
+  FixedCost edge(uint32_t from, uint32_t to) const;
+  void applyEdgeChange(uint32_t u, uint32_t v, FixedCost before, FixedCost after);
+  double value(FixedCost c) const { return heuristic_ == Heuristic::Euclidean ? search::approxValue(c) : search::movesValue(c); }
 
   unsigned legalMoves(uint32_t p) const {
     if (!free_[p]) return 0;
+    const uint8_t* fr = free_.data() + p;
     unsigned mask = 0;
-    for (int d = 0; d < dirCount_; ++d) mask |= unsigned(free_[p + offset_[static_cast<size_t>(d)]]) << d;
+    for (int d = 0; d < dirCount_; ++d) mask |= unsigned(fr[offset_[static_cast<size_t>(d)]]) << d;
     return eight_ ? kLegalMoves8[mask] : mask;
   }
-  static Cost moveCost(unsigned d) { return d < 4 ? Cost{1, 0} : Cost{0, 1}; }
+  FixedCost moveCost(unsigned d) const { return d < 4 ? search::kStraight : search::kDiagonal; }
+
+  // Per-cell state, valid where stamp == epoch_ (else g = rhs = inf, not in U).
+  FixedCost g(uint32_t p) const { return st_[p].stamp == epoch_ ? st_[p].g : kFixedInf; }
+  FixedCost rhs(uint32_t p) const { return st_[p].stamp == epoch_ ? st_[p].rhs : kFixedInf; }
+  CellState& touch(uint32_t p) {
+    CellState& s = st_[p];
+    if (s.stamp != epoch_) s = {kFixedInf, kFixedInf, IndexedHeap::kAbsent, epoch_};
+    return s;
+  }
+  bool inOpen(uint32_t p) const { return st_[p].stamp == epoch_ && st_[p].heapPos != IndexedHeap::kAbsent; }
 
   uint32_t padded(int x, int y) const { return static_cast<uint32_t>((y + 1) * stride_ + (x + 1)); }
   uint32_t toPadded(Cell c) const { return padded(c % width_, c / width_); }
   Cell toUser(uint32_t p) const { return (int(p) / stride_ - 1) * width_ + (int(p) % stride_ - 1); }
+  // p / stride_ by multiply and shift (exact for p < 2^27; see the best-first engine).
+  int rowOf(uint32_t p) const { return static_cast<int>((static_cast<uint64_t>(p) * rowMagic_) >> rowShift_); }
 
   // Grid copy and per-cell state, all indexed by padded cell.
   int width_ = 0, height_ = 0, stride_ = 0;
+  uint64_t rowMagic_ = 1;
+  unsigned rowShift_ = 0;
   bool eight_ = true;
   int dirCount_ = 8;
   std::array<int32_t, 8> offset_{};  // by Dir
   std::array<uint8_t, 8> order_{};   // SearchOptions::order as Dir indices
   Heuristic heuristic_ = Heuristic::Octile;
+  bool mayBeInconsistent_ = false;
   std::vector<uint8_t> free_;
-  std::vector<Cost> g_, rhs_;
-  std::vector<uint8_t> flags_;  // kClosed, kOnPath
+  std::vector<CellState> st_;
+  uint32_t epoch_ = 0;
+  mutable std::vector<uint8_t> flags_;  // kClosed, kOnPath
   IndexedHeap open_;
   bool deep_ = true;  // SearchOptions::tieBreak == LargerG
   std::vector<uint32_t> closedList_;  // cells with kClosed set, unless it overflowed
   bool closedOverflow_ = false;
 
   bool outside_ = false;  // the problem's start or goal is outside the grid
-  uint32_t goalP_ = 0;
-  Point keyedStart_;  // s_last: the start the keys were computed for
+  uint32_t rootP_ = 0;    // rhs = 0: the goal (D* Lite) or the start (LPA*)
+  uint32_t targetP_ = 0;  // where the search must reach: the start (D* Lite) or the goal (LPA*)
   uint32_t startP_ = 0;
-  int64_t kmA_ = 0, kmB_ = 0;  // k_m as an exact cost (exact heuristics)
-  double kmD_ = 0.0;           // k_m for the euclidean heuristic
+  Point keyedStart_;  // s_last: the start the keys (D* Lite) or the root (LPA*) were set for
+  FixedCost km_ = 0;
   bool zeroH_ = false;  // keys with h = 0 for the rest of this search (tryFinish)
   size_t searchExpanded_ = 0;
-  std::vector<Cell> path_;  // path() is path_ from pathBegin_ on
-  size_t pathBegin_ = 0;
+  // path() from the start: the walk along g, built on demand and cut at the
+  // front as the agent follows it (D* Lite).
+  mutable std::vector<Cell> walk_;
+  mutable size_t walkBegin_ = 0;
+  mutable bool walkFresh_ = false;
 };
 
 extern template class IncrementalPlanner<LpaPolicy>;
