@@ -6,12 +6,17 @@
 #include <catch2/catch.hpp>
 
 #include <signal.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -159,4 +164,122 @@ TEST_CASE("a save that cannot write leaves the old file and says why", "[atomic]
   for (const auto& entry : fs::directory_iterator(dir)) CHECK(entry.path().filename() == "w.map");
   CHECK_THROWS_WITH(saveMap((dir / "missing" / "w.map").string(), a), Catch::Contains("No such file or directory"));
   fs::remove_all(dir);
+}
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> namesIn(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// A fresh empty folder for one test case.
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::current_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("a map and its sidecar are written together", "[atomic][pair]") {
+  const fs::path dir = freshDir("core_atomic_save_test.pair");
+  const std::string map = (dir / "w.map").string(), side = (dir / "w.map.start.scen").string();
+  writeFilesTogether({{map, "old map\n"}, {side, "old side\n"}});
+  CHECK(slurp(map) == "old map\n");
+  CHECK(slurp(side) == "old side\n");
+  writeFilesTogether({{map, "new map\n"}, {side, "new side\n"}});
+  CHECK(slurp(map) == "new map\n");
+  CHECK(slurp(side) == "new side\n");
+  CHECK(namesIn(dir) == std::vector<std::string>{"w.map", "w.map.start.scen"});  // no backups or temporaries left
+  fs::remove_all(dir);
+}
+
+TEST_CASE("when the second file cannot be put in place, the first is put back", "[atomic][pair]") {
+  const fs::path dir = freshDir("core_atomic_save_test.pair-fail");
+  const std::string map = (dir / "w.map").string(), side = (dir / "w.map.start.scen").string();
+  writeFileAtomically(map, "old map\n");
+  fs::create_directories(fs::path(side) / "inside");  // the sidecar's rename fails: a directory is there
+
+  CHECK_THROWS_WITH(writeFilesTogether({{map, "new map\n"}, {side, "new side\n"}}), Catch::StartsWith(side + ": "));
+  CHECK(slurp(map) == "old map\n");  // renamed over, then put back
+  CHECK(fs::is_directory(fs::path(side) / "inside"));
+  CHECK(namesIn(dir) == std::vector<std::string>{"w.map", "w.map.start.scen"});
+
+  // A first file that did not exist before does not stay either.
+  const std::string fresh = (dir / "fresh.map").string();
+  CHECK_THROWS(writeFilesTogether({{fresh, "new map\n"}, {side, "new side\n"}}));
+  CHECK(!fs::exists(fresh));
+  CHECK(namesIn(dir) == std::vector<std::string>{"w.map", "w.map.start.scen"});
+
+  // The first file a symlink: the link itself comes back.
+  const std::string link = (dir / "link.map").string();
+  fs::create_symlink("w.map", link);
+  CHECK_THROWS(writeFilesTogether({{link, "new map\n"}, {side, "new side\n"}}));
+  CHECK(fs::is_symlink(link));
+  CHECK(slurp(link) == "old map\n");
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// A tmpfs of `kib` KiB mounted on `dir` while it lives (needs root and a kernel that allows it).
+struct TinyTmpfs {
+  fs::path dir;
+  bool mounted = false;
+  std::string why;
+  TinyTmpfs(fs::path d, int kib) : dir(std::move(d)) {
+    fs::create_directories(dir);
+    const std::string cmd =
+        "mount -t tmpfs -o size=" + std::to_string(kib) + "k tmpfs '" + dir.string() + "' 2>/dev/null";
+    mounted = std::system(cmd.c_str()) == 0;
+    if (!mounted) why = "mount -t tmpfs failed (needs root and mount rights)";
+  }
+  ~TinyTmpfs() {
+    if (mounted) std::system(("umount '" + dir.string() + "'").c_str());
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a disk with room for the map but not the sidecar keeps the old pair", "[atomic][pair]") {
+  TinyTmpfs disk(fs::current_path() / "core_atomic_save_test.tmpfs", 64);
+  if (!disk.mounted) {
+    WARN("skipped: " << disk.why);
+    return;
+  }
+  const std::string map = (disk.dir / "w.map").string(), side = (disk.dir / "w.map.start.scen").string();
+  writeFilesTogether({{map, "old map\n"}, {side, "old side\n"}});
+  struct statvfs vfs {};
+  REQUIRE(::statvfs(disk.dir.c_str(), &vfs) == 0);
+  const size_t freeBytes = static_cast<size_t>(vfs.f_bavail) * vfs.f_frsize;
+  REQUIRE(freeBytes > 0);
+  // A new map that fills the disk to the last block: its temporary file fits, the sidecar's does not.
+  const std::string bigMap(freeBytes, '.');
+  bool refused = false;
+  try {
+    writeFilesTogether({{map, bigMap}, {side, "new side\n"}});
+  } catch (const std::runtime_error& e) {
+    refused = true;
+    CHECK_THAT(e.what(), Catch::StartsWith(side + ": ") && Catch::Contains("No space left"));
+  }
+  REQUIRE(refused);
+  CHECK(slurp(map) == "old map\n");
+  CHECK(slurp(side) == "old side\n");
+  CHECK(namesIn(disk.dir) == std::vector<std::string>{"w.map", "w.map.start.scen"});
+  // Room again: the pair is written.
+  writeFilesTogether({{map, "new map\n"}, {side, "new side\n"}});
+  CHECK(slurp(side) == "new side\n");
 }

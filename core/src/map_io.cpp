@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -357,21 +358,31 @@ void saveScenario(const std::string& path, const std::vector<ScenarioEntry>& ent
 
 // --- atomic save -------------------------------------------------------------
 
-void writeFileAtomically(const std::string& path, const std::string& contents) {
-  static std::atomic<unsigned> counter{0};
-  // Unique per process and call; O_EXCL guards against leftovers of another run.
-  // Opening with mode 0666 lets the umask decide the permissions, as for any new file.
-  std::string tmp;
-  int fd = -1;
-  for (int attempt = 0; fd < 0; ++attempt) {
-    tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && (errno != EEXIST || attempt > 100)) throw std::runtime_error(errnoText(path, errno));
+namespace {
+
+std::atomic<unsigned> tempCounter{0};
+
+// A fresh file beside `target` under the temporary name (see map_io.h), open
+// for writing. O_EXCL guards against leftovers of another run; mode 0666 lets
+// the umask decide the permissions, as for any new file.
+int createTemp(const std::string& target, std::string& tmp) {
+  for (int attempt = 0;; ++attempt) {
+    tmp = target + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(tempCounter++);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) return fd;
+    if (errno != EEXIST || attempt > 100) throw std::runtime_error(errnoText(target, errno));
   }
+}
+
+// Writes `contents` to a new temporary file beside `target`, fsyncs and closes
+// it, and returns its name. On failure the temporary file is removed and the
+// error names `target`.
+std::string writeTemp(const std::string& target, std::string_view contents) {
+  std::string tmp;
+  const int fd = createTemp(target, tmp);
   auto failWith = [&](int err) {
-    ::close(fd);
     ::unlink(tmp.c_str());
-    throw std::runtime_error(errnoText(path, err));
+    throw std::runtime_error(errnoText(target, err));
   };
   const char* p = contents.data();
   size_t left = contents.size();
@@ -379,29 +390,120 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      failWith(errno);
+      const int err = errno;
+      ::close(fd);
+      failWith(err);
     }
     p += n;
     left -= static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0) failWith(errno);
-  if (::close(fd) != 0) {
+  if (::fsync(fd) != 0) {
     const int err = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(errnoText(path, err));
+    ::close(fd);
+    failWith(err);
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(errnoText(path, err));
+  if (::close(fd) != 0) failWith(errno);
+  return tmp;
+}
+
+// The whole file, or nullopt (errno set) if it cannot be read.
+std::optional<std::string> readWhole(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return std::nullopt;
+  std::string out;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      errno = err;
+      return std::nullopt;
+    }
+    out.append(buf, static_cast<size_t>(n));
   }
-  // Make the rename itself durable; failing here loses nothing, so it is not an error.
+  ::close(fd);
+  return out;
+}
+
+// A second name for the file now at `target` (a hard link, or a copy where the
+// file system has none), so it can be put back; "" if there is no such file.
+std::string backupOf(const std::string& target) {
+  struct stat st {};
+  if (::lstat(target.c_str(), &st) != 0) {
+    if (errno == ENOENT) return "";
+    throw std::runtime_error(errnoText(target, errno));
+  }
+  if (S_ISDIR(st.st_mode)) return "";  // the rename over it fails anyway
+  std::string backup;
+  for (int attempt = 0; attempt <= 100; ++attempt) {
+    backup = target + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(tempCounter++);
+    if (::link(target.c_str(), backup.c_str()) == 0) return backup;  // a symlink is linked, not followed
+    if (errno != EEXIST) break;
+  }
+  if (!S_ISREG(st.st_mode)) throw std::runtime_error(errnoText(target, errno));
+  const auto old = readWhole(target);  // e.g. FAT: no hard links
+  if (!old) throw std::runtime_error(errnoText(target, errno));
+  return writeTemp(target, *old);
+}
+
+void syncDirectoryOf(const std::string& path) {
+  // Makes the renames durable; failing here loses nothing, so it is not an error.
   const std::string dir = std::filesystem::path(path).parent_path().string();
   const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     ::fsync(dfd);
     ::close(dfd);
   }
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& contents) {
+  writeFilesTogether({{path, contents}});
+}
+
+void writeFilesTogether(const std::vector<FileWrite>& files) {
+  const size_t n = files.size();
+  std::vector<std::string> tmps, backups(n);
+  size_t renamed = 0;
+  auto removeLeftovers = [&] {
+    for (size_t i = renamed; i < tmps.size(); ++i) ::unlink(tmps[i].c_str());
+    for (const std::string& b : backups)
+      if (!b.empty()) ::unlink(b.c_str());
+  };
+  try {
+    for (const FileWrite& f : files) tmps.push_back(writeTemp(f.path, f.contents));
+    // Every file but the last may have to be put back if a later rename fails.
+    for (size_t i = 0; i + 1 < n; ++i) backups[i] = backupOf(files[i].path);
+  } catch (...) {
+    removeLeftovers();
+    throw;
+  }
+  for (; renamed < n; ++renamed) {
+    if (::rename(tmps[renamed].c_str(), files[renamed].path.c_str()) == 0) continue;
+    const int err = errno;
+    std::string message = errnoText(files[renamed].path, err);
+    // Undo the renames done so far: old files come back, new ones go.
+    for (size_t j = renamed; j-- > 0;) {
+      const std::string& path = files[j].path;
+      if (!backups[j].empty()) {
+        if (::rename(backups[j].c_str(), path.c_str()) == 0) backups[j].clear();
+        else {
+          message += "; " + errnoText(path, errno) + " (the old file is kept as " + backups[j] + ")";
+          backups[j].clear();  // the only copy left: never remove it
+        }
+      } else if (::unlink(path.c_str()) != 0) {
+        message += "; " + errnoText(path, errno) + " (the new file could not be taken back)";
+      }
+    }
+    removeLeftovers();
+    throw std::runtime_error(message);
+  }
+  removeLeftovers();  // the backups
+  for (const FileWrite& f : files) syncDirectoryOf(f.path);
 }
 
 }  // namespace replan

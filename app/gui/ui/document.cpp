@@ -121,8 +121,7 @@ void saveDocument(Document& doc, const std::string& path) {
   e.goal = doc.goal;
   std::ostringstream scen;
   writeScenario(scen, {e});
-  writeFileAtomically(path, map.str());
-  writeFileAtomically(sidecarPath(path), scen.str());
+  writeFilesTogether({{path, map.str()}, {sidecarPath(path), scen.str()}});
   doc.path = path;
   doc.dirty = false;
 }

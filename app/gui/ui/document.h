@@ -1,6 +1,6 @@
 // The map being edited: the true world, start and goal, its file, and the
 // undo history. Files are MovingAI .map with start/goal in a one-entry
-// scenario sidecar "<map>.start.scen", both written atomically. A benchmark
+// scenario sidecar "<map>.start.scen", written together (both or neither). A benchmark
 // scenario "<map>.scen" next to a map (the MovingAI naming) is only read, for
 // its first problem when there is no sidecar, and never written.
 #pragma once
@@ -48,8 +48,8 @@ std::string sidecarPath(const std::string& mapPath);
 // else from the first entry of "<map>.scen", when they fit the map; otherwise
 // start/goal are placed automatically.
 Document loadDocument(const std::string& path);
-// Writes the map and the sidecar (temporary file + rename each); clears dirty.
-// Throws on failure and leaves the old files as they were.
+// Writes the map and the sidecar as a pair (writeFilesTogether: both or
+// neither); clears dirty. Throws on failure and leaves the old files as they were.
 void saveDocument(Document& doc, const std::string& path);
 
 }  // namespace replan::ui

@@ -54,8 +54,25 @@ std::vector<ScenarioEntry> loadScenario(const std::string& path, const Grid* gri
 void writeScenario(std::ostream& out, const std::vector<ScenarioEntry>& entries);
 void saveScenario(const std::string& path, const std::vector<ScenarioEntry>& entries);
 
-// Atomic write helper used by every save: tmp file in the same folder, fsync,
+// Every save writes a temporary file beside its target and renames it over
+// the target. Temporary names are "<target>.tmp.<pid>.<n>" (pid of the saving
+// process, n a counter); a save that is killed may leave one behind, and
+// nothing else uses that pattern (see removeStaleTempFiles).
+
+// Atomic write used by every save: temporary file in the same folder, fsync,
 // rename. Throws std::runtime_error with the path and errno text on failure.
 void writeFileAtomically(const std::string& path, const std::string& contents);
+
+struct FileWrite {
+  std::string path;
+  std::string contents;
+};
+// Writes several files as a set (a map and its sidecar): all temporary files
+// are written and checked first, the old files are kept under a temporary
+// name (hard link, or a copy), then the renames; if one fails, the files
+// renamed before it are put back. So a failure leaves every old file as it
+// was and no new one. (A crash between two renames can leave the new first
+// file with the old second one; the backup stays under a temporary name.)
+void writeFilesTogether(const std::vector<FileWrite>& files);
 
 }  // namespace replan
