@@ -283,3 +283,40 @@ TEST_CASE("a disk with room for the map but not the sidecar keeps the old pair",
   writeFilesTogether({{map, "new map\n"}, {side, "new side\n"}});
   CHECK(slurp(side) == "new side\n");
 }
+
+TEST_CASE("the temporary name pattern is recognised the same way by the library", "[atomic][stale]") {
+  long pid = 0;
+  CHECK(isTempFileName("w.map.tmp.123.0", &pid));
+  CHECK(pid == 123);
+  CHECK(isTempFileName("settings.ini.tmp.77.12"));
+  for (const char* name : {"w.map", "w.map.tmp.123.0.map", "w.map.tmp.x.0", "w.map.tmp.123.", "w.map.tmp..4", ".tmp.1.2",
+                           "w.map.tmp.0.1"})
+    CHECK_FALSE(isTempFileName(name));
+  // The test's own reading of the pattern agrees on the names a save produces.
+  CHECK(isTempName("w.map.tmp.123.0", "w.map") == isTempFileName("w.map.tmp.123.0"));
+}
+
+TEST_CASE("leftover temporary files of dead saves are removed, live and foreign files stay", "[atomic][stale]") {
+  const fs::path dir = freshDir("core_atomic_save_test.stale");
+  // A pid that surely is gone: a child that has exited and been reaped.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  waitFor(child);
+  const std::string me = std::to_string(::getpid()), dead = std::to_string(child);
+  auto touch = [&](const std::string& name) { std::ofstream(dir / name) << "x"; };
+  touch("autosave.map.tmp." + dead + ".3");             // a killed save: removed
+  touch("settings.ini.tmp." + me + ".0");               // a save in progress (this process): stays
+  touch("autosave.map.info.tmp." + me + ".1");          // same pid, but written two hours ago: removed
+  fs::last_write_time(dir / ("autosave.map.info.tmp." + me + ".1"), fs::file_time_type::clock::now() - std::chrono::hours(2));
+  touch("autosave.map");                                 // not a temporary name: stays
+  touch("notes.tmp.12x.1");                              // not the pattern: stays
+  fs::create_directories(dir / ("folder.tmp." + dead + ".1"));  // not a file: stays
+
+  auto removed = removeStaleTempFiles(dir.string());
+  std::sort(removed.begin(), removed.end());
+  CHECK(removed == std::vector<std::string>{"autosave.map.info.tmp." + me + ".1", "autosave.map.tmp." + dead + ".3"});
+  CHECK(namesIn(dir) == std::vector<std::string>{"autosave.map", "folder.tmp." + dead + ".1", "notes.tmp.12x.1",
+                                                 "settings.ini.tmp." + me + ".0"});
+  CHECK(removeStaleTempFiles((dir / "missing").string()).empty());
+  fs::remove_all(dir);
+}

@@ -2,12 +2,14 @@
 #include "replan/map_io.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -460,6 +462,39 @@ void syncDirectoryOf(const std::string& path) {
 }
 
 }  // namespace
+
+bool isTempFileName(const std::string& name, long* pid) {
+  // "<target>.tmp.<pid>.<n>": two runs of digits after the last ".tmp.".
+  const size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos || at == 0) return false;
+  const std::string_view rest = std::string_view(name).substr(at + 5);
+  const size_t dot = rest.find('.');
+  if (dot == std::string_view::npos || dot == 0 || dot + 1 == rest.size()) return false;
+  const std::string_view p = rest.substr(0, dot), n = rest.substr(dot + 1);
+  const auto digits = [](std::string_view t) { return t.find_first_not_of("0123456789") == std::string_view::npos; };
+  if (!digits(p) || !digits(n) || p.size() > 10) return false;
+  long v = 0;
+  std::from_chars(p.data(), p.data() + p.size(), v);
+  if (pid) *pid = v;
+  return v > 0;
+}
+
+std::vector<std::string> removeStaleTempFiles(const std::string& dir) {
+  std::vector<std::string> removed;
+  std::error_code ec;
+  const auto now = std::filesystem::file_time_type::clock::now();
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    long pid = 0;
+    std::error_code entryEc;
+    if (!isTempFileName(name, &pid) || !it->is_regular_file(entryEc)) continue;
+    const bool gone = ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    const auto written = it->last_write_time(entryEc);
+    const bool old = !entryEc && now - written > std::chrono::hours(1);
+    if ((gone || old) && ::unlink(it->path().c_str()) == 0) removed.push_back(name);
+  }
+  return removed;
+}
 
 void writeFileAtomically(const std::string& path, const std::string& contents) {
   writeFilesTogether({{path, contents}});

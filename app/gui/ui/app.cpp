@@ -48,6 +48,12 @@ App::App(AppOptions options) : options_(std::move(options)) {
     openFile(options_.files.front());
     if (options_.files.size() > 1) setMessage(message_ + " (only the first file is opened)");
   }
+  if (options_.persist) {
+    // Temporary files of saves that were killed (a crash, a power cut) are never needed again.
+    const auto stale = removeStaleTempFiles(configDir_);
+    if (!stale.empty())
+      setMessage("removed " + std::to_string(stale.size()) + " leftover temporary file(s) from " + configDir_);
+  }
   if (options_.persist && fs::exists(autosavePath())) {
     offerAutosave_ = true;
     openAutosavePopup_ = true;

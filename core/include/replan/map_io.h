@@ -59,6 +59,13 @@ void saveScenario(const std::string& path, const std::vector<ScenarioEntry>& ent
 // process, n a counter); a save that is killed may leave one behind, and
 // nothing else uses that pattern (see removeStaleTempFiles).
 
+// True if the file name `name` (no folder) has that pattern; sets `pid`.
+bool isTempFileName(const std::string& name, long* pid = nullptr);
+// Removes the temporary files in `dir` left by saves that cannot be running:
+// their process is gone, or the file was last written over an hour ago (the
+// pid has been reused). Returns the names removed; what cannot be removed stays.
+std::vector<std::string> removeStaleTempFiles(const std::string& dir);
+
 // Atomic write used by every save: temporary file in the same folder, fsync,
 // rename. Throws std::runtime_error with the path and errno text on failure.
 void writeFileAtomically(const std::string& path, const std::string& contents);
