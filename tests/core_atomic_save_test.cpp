@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,6 +22,7 @@
 #include "replan/generators.h"
 #include "replan/map_io.h"
 #include "test_scale.h"
+#include "tiny_tmpfs.h"
 
 using namespace replan;
 namespace fs = std::filesystem;
@@ -231,31 +231,8 @@ TEST_CASE("when the second file cannot be put in place, the first is put back", 
   fs::remove_all(dir);
 }
 
-namespace {
-
-// A tmpfs of `kib` KiB mounted on `dir` while it lives (needs root and a kernel that allows it).
-struct TinyTmpfs {
-  fs::path dir;
-  bool mounted = false;
-  std::string why;
-  TinyTmpfs(fs::path d, int kib) : dir(std::move(d)) {
-    fs::create_directories(dir);
-    const std::string cmd =
-        "mount -t tmpfs -o size=" + std::to_string(kib) + "k tmpfs '" + dir.string() + "' 2>/dev/null";
-    mounted = std::system(cmd.c_str()) == 0;
-    if (!mounted) why = "mount -t tmpfs failed (needs root and mount rights)";
-  }
-  ~TinyTmpfs() {
-    if (mounted) std::system(("umount '" + dir.string() + "'").c_str());
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
-
-}  // namespace
-
 TEST_CASE("a disk with room for the map but not the sidecar keeps the old pair", "[atomic][pair]") {
-  TinyTmpfs disk(fs::current_path() / "core_atomic_save_test.tmpfs", 64);
+  test_disk::TinyTmpfs disk(fs::current_path() / "core_atomic_save_test.tmpfs", 64);
   if (!disk.mounted) {
     WARN("skipped: " << disk.why);
     return;
