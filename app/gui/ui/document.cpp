@@ -85,13 +85,29 @@ void placeConnectedEndpoints(const Grid& g, Point& start, Point& goal) {
 
 std::string sidecarPath(const std::string& mapPath) { return mapPath + ".start.scen"; }
 
+void requireRegularFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec) throw MapError(path, 0, ec.message());
+  if (fs::is_regular_file(st)) return;
+  const char* what = fs::is_directory(st)                               ? "is a folder"
+                     : fs::is_fifo(st)                                  ? "is a named pipe (FIFO)"
+                     : fs::is_character_file(st) || fs::is_block_file(st) ? "is a device"
+                     : fs::is_socket(st)                                ? "is a socket"
+                                                                        : "is not a regular file";
+  throw MapError(path, 0, std::string(what) + ", not a map file; only regular files are opened");
+}
+
 Document loadDocument(const std::string& path) {
+  requireRegularFile(path);
   Document doc;
   doc.grid = loadMap(path);
   doc.path = path;
   bool named = false;
   for (const std::string& scen : {sidecarPath(path), path + ".scen"}) {
-    if (!std::filesystem::exists(scen)) continue;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(scen, ec)) continue;  // missing, or a FIFO that would block
     try {
       const auto entries = loadScenario(scen, &doc.grid);  // checks the cells against the map
       if (!entries.empty()) {

@@ -44,7 +44,12 @@ void placeConnectedEndpoints(const Grid& g, Point& start, Point& goal);
 // Path of the start/goal sidecar of a map file.
 std::string sidecarPath(const std::string& mapPath);
 
-// Reads a .map (MapError on failure) and takes start/goal from its sidecar,
+// Throws MapError "path: is a named pipe (FIFO) ..." unless `path` is a regular
+// file (or a link to one): checked before opening, since opening a FIFO or a
+// device for reading can block for ever.
+void requireRegularFile(const std::string& path);
+
+// Reads a .map (MapError on failure; only regular files, see requireRegularFile) and takes start/goal from its sidecar,
 // else from the first entry of "<map>.scen", when they fit the map; otherwise
 // start/goal are placed automatically.
 Document loadDocument(const std::string& path);
