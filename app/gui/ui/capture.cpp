@@ -1,5 +1,7 @@
 #include "capture.h"
 
+#include "replan/map_io.h"
+
 #include <GL/gl.h>
 #include <backends/imgui_impl_opengl2.h>
 #include <stb_image_write.h>
@@ -34,8 +36,12 @@ std::vector<uint8_t> captureDrawing(int width, int height, ImU32 clear, const st
   glFinish();
 
   std::vector<uint8_t> rows(static_cast<size_t>(width) * height * 4);
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {  // errors of earlier drawing are not ours
+  }
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  if (const GLenum err = glGetError(); err != GL_NO_ERROR)
+    throw std::runtime_error("cannot read the frame back (GL error " + std::to_string(err) + ")");
   // GL's first row is the bottom one.
   std::vector<uint8_t> out(rows.size());
   const size_t stride = static_cast<size_t>(width) * 4;
@@ -47,8 +53,17 @@ std::vector<uint8_t> captureDrawing(int width, int height, ImU32 clear, const st
 }
 
 void writePngFile(const std::string& path, const std::vector<uint8_t>& rgba, int width, int height) {
-  if (!stbi_write_png(path.c_str(), width, height, 4, rgba.data(), width * 4))
-    throw std::runtime_error("cannot write " + path);
+  if (width <= 0 || height <= 0 || rgba.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 4)
+    throw std::runtime_error(path + ": no image to write (" + std::to_string(width) + "x" + std::to_string(height) + ")");
+  // stbi_write_png does not check its fwrite/fclose: encode in memory, then a
+  // checked write (temporary file + rename), so a full disk never leaves a torn PNG.
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, width, height, 4, rgba.data(), width * 4) || png.empty())
+    throw std::runtime_error(path + ": cannot encode the PNG");
+  writeFileAtomically(path, png);
 }
 
 }  // namespace replan::ui

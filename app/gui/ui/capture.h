@@ -16,9 +16,10 @@
 namespace replan::ui {
 
 // RGBA pixels, top row first; `draw` works in image coordinates (0,0 top-left).
-// Clobbers the framebuffer contents.
+// Clobbers the framebuffer contents. Throws std::runtime_error if GL reports an error.
 std::vector<uint8_t> captureDrawing(int width, int height, ImU32 clear, const std::function<void(ImDrawList*)>& draw);
-// Throws std::runtime_error with the path on failure.
+// Encodes in memory and writes with writeFileAtomically: the file is the whole
+// PNG or stays as it was. Throws std::runtime_error with the path on failure.
 void writePngFile(const std::string& path, const std::vector<uint8_t>& rgba, int width, int height);
 
 }  // namespace replan::ui
