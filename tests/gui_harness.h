@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,8 +20,11 @@ namespace gui_test {
 
 class Harness {
  public:
-  // With a config folder the app persists settings and its autosave there.
-  explicit Harness(int width = 1280, int height = 800, const std::string& configDir = "") : ctx_(width, height) {
+  // With a config folder the app persists settings and its autosave there;
+  // `tweak` may change the other options before the app starts.
+  explicit Harness(int width = 1280, int height = 800, const std::string& configDir = "",
+                   const std::function<void(replan::ui::AppOptions&)>& tweak = {})
+      : ctx_(width, height) {
     ImGuiIO& io = ImGui::GetIO();
     replan::ui::key::installKeyMap(io);
     replan::ui::AppOptions o;
@@ -29,6 +33,7 @@ class Harness {
     o.persist = !configDir.empty();
     o.configDir = configDir.empty() ? (std::filesystem::temp_directory_path() / "replan-gui-test-config").string()
                                     : configDir;
+    if (tweak) tweak(o);
     app_ = std::make_unique<replan::ui::App>(o);
     for (int i = 0; i < 3; ++i) frame();  // windows exist and are laid out
   }
@@ -98,6 +103,12 @@ class Harness {
     for (int k : down_) io.KeysDown[k] = false;
     down_.clear();
     ctrl_ = shift_ = false;
+    frame();
+  }
+
+  // Types text into the focused text field, one frame.
+  void type(const std::string& text) {
+    for (char c : text) ImGui::GetIO().AddInputCharacter(static_cast<unsigned char>(c));
     frame();
   }
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Smoke test of the real `replan` binary: starts it under its own Xvfb, waits
 # for the window, sends keys and clicks with xdotool, takes a screenshot and
-# checks it is not blank, quits with Ctrl+Q and checks the exit code, the
-# saved settings and the autosave of the unsaved map.
+# checks it is not blank, checks that Ctrl+Q asks about the unsaved map,
+# quits with SIGTERM and checks the exit code, the saved settings and the
+# autosave of the unsaved map.
 # usage: gui_smoke_test.sh PATH/TO/replan OUTPUT_DIR [MAP_TO_OPEN]
 set -u
 bin=${1:?replan binary}
@@ -84,9 +85,17 @@ echo "gui_smoke: F12 screenshot $(identify -format '%wx%h' "${shots[0]}"), stand
 awk -v sd="$shot_sd" 'BEGIN { exit !(sd > 0.05) }' || fail "the F12 screenshot looks blank (sd $shot_sd)"
 
 step key F1
+# The painted wall is unsaved: Ctrl+Q asks (Save / Discard / Cancel) instead of quitting.
 step key ctrl+q
+sleep 1
+kill -0 "$app_pid" 2>/dev/null || fail "replan quit on Ctrl+Q without asking about the unsaved changes"
+step key Escape     # Cancel
+sleep 0.5
+kill -0 "$app_pid" 2>/dev/null || fail "replan quit after Cancel"
+# SIGTERM (logout) quits without asking, through the autosave.
+kill -TERM "$app_pid"
 for _ in $(seq 100); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$app_pid" 2>/dev/null && fail "replan did not quit within 10 s of Ctrl+Q"
+kill -0 "$app_pid" 2>/dev/null && fail "replan did not quit within 10 s of SIGTERM"
 wait "$app_pid"
 rc=$?
 app_pid=""

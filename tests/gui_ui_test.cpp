@@ -431,8 +431,9 @@ TEST_CASE("settings persist between runs, unsaved changes are autosaved on quit 
     REQUIRE(h.app().document().grid == painted);
     REQUIRE(h.app().document().start == Point{1, 1});
     REQUIRE(h.app().document().dirty);
-    REQUIRE(!fs::exists(config / "autosave.map"));  // answered: not offered twice
+    REQUIRE(fs::exists(config / "autosave.map"));  // kept until the map is saved or discarded (a crash loses nothing)
     REQUIRE(h.app().saveFile((config / "kept.map").string()));
+    REQUIRE(!fs::exists(config / "autosave.map"));  // saved: not offered again
   }
   {
     Harness h(1280, 800, config.string());

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -38,6 +39,18 @@ void usage(std::FILE* out) {
 }
 
 void glfwError(int code, const char* text) { std::fprintf(stderr, "replan: GLFW error %d: %s\n", code, text); }
+
+// SIGTERM / SIGHUP (logout) / SIGINT (Ctrl+C in the terminal): quit through
+// the autosave instead of dying with the unsaved changes. A second signal
+// before the first was handled (the app is stuck) ends it the default way.
+volatile std::sig_atomic_t quitSignal = 0;
+void onQuitSignal(int sig) {
+  if (quitSignal) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+  quitSignal = 1;
+}
 
 }  // namespace
 
@@ -128,13 +141,31 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   {
     replan::ui::App app(options);
+    for (int sig : {SIGTERM, SIGHUP, SIGINT}) std::signal(sig, onQuitSignal);
     bool eager = true;  // run the next frame without waiting for input
     std::string title;
-    while (!glfwWindowShouldClose(window)) {
+    while (!app.wantsQuit()) {
       // Idle without a run: wake on input (or 4 times a second) instead of spinning.
       if (app.playing() || eager) glfwPollEvents();
       else glfwWaitEventsTimeout(0.25);
       eager = replan::gui::deliverKeyEvents(window);
+      if (glfwWindowShouldClose(window)) {
+        // The window's close button: the app asks about unsaved changes first.
+        glfwSetWindowShouldClose(window, GLFW_FALSE);
+        app.requestQuit();
+        eager = true;
+      }
+      if (quitSignal) {
+        quitSignal = 0;
+        app.quitToAutosave();
+        eager = true;
+      }
+      int w = 0, h = 0;
+      glfwGetWindowSize(window, &w, &h);
+      if (w > 0 && h > 0) {  // quitting writes the settings
+        app.settings().windowWidth = w;
+        app.settings().windowHeight = h;
+      }
       ImGui_ImplOpenGL2_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
@@ -151,13 +182,6 @@ int main(int argc, char** argv) {
         title = t;
         glfwSetWindowTitle(window, title.c_str());
       }
-      if (app.wantsQuit()) glfwSetWindowShouldClose(window, GLFW_TRUE);
-    }
-    int w = 0, h = 0;
-    glfwGetWindowSize(window, &w, &h);
-    if (w > 0 && h > 0) {
-      app.settings().windowWidth = w;
-      app.settings().windowHeight = h;
     }
     app.shutdown();
   }

@@ -22,6 +22,7 @@ namespace {
 // Narrate step by step only while a frame takes a few steps; beyond that the
 // log would scroll faster than anyone can read.
 constexpr int kNarrateMaxSteps = 20;
+constexpr size_t kMaxMessages = 500;
 
 std::string pointText(Point p) { return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; }
 }  // namespace
@@ -52,9 +53,10 @@ App::App(AppOptions options) : options_(std::move(options)) {
     // Temporary files of saves that were killed (a crash, a power cut) are never needed again.
     const auto stale = removeStaleTempFiles(configDir_);
     if (!stale.empty())
-      setMessage("removed " + std::to_string(stale.size()) + " leftover temporary file(s) from " + configDir_);
+      inform("removed " + std::to_string(stale.size()) + " leftover temporary file(s) of killed saves from " +
+             configDir_);
   }
-  if (options_.persist && fs::exists(autosavePath())) {
+  if (std::error_code ec; options_.persist && fs::exists(autosavePath(), ec)) {
     offerAutosave_ = true;
     openAutosavePopup_ = true;
   }
@@ -63,24 +65,6 @@ App::App(AppOptions options) : options_(std::move(options)) {
 App::~App() { shutdown(); }
 
 std::string App::windowTitle() const { return "replan - " + doc_.displayName() + (doc_.dirty ? "*" : ""); }
-
-std::string App::settingsPath() const { return configDir_ + "/settings.ini"; }
-std::string App::autosavePath() const { return configDir_ + "/autosave.map"; }
-
-void App::shutdown() {
-  if (shutDown_) return;
-  shutDown_ = true;
-  if (!options_.persist) return;
-  try {
-    if (doc_.dirty) writeAutosave();
-    else if (!offerAutosave_) removeAutosave();  // an autosave not yet answered stays for the next start
-    saveSettings(settingsPath(), settings_);
-  } catch (const std::exception&) {
-    // Quitting must not fail; the settings are simply not remembered.
-  }
-  for (auto& p : panes_) p->renderer.releaseTexture();
-  for (auto& r : captureRenderers_) r->releaseTexture();
-}
 
 // --- runs -------------------------------------------------------------------
 
@@ -367,11 +351,12 @@ void App::newGrid(const GeneratorParams& p) {
     Point start, goal;
     placeConnectedEndpoints(g, start, goal);
     replaceGrid(std::move(g), start, goal, "new grid");
+    doc_.path.clear();  // a new map: Save asks for a name instead of writing over the file opened before
     setMessage("new " + std::to_string(p.width) + "x" + std::to_string(p.height) + " grid: " +
                std::string(generatorLabel(p.kind)) +
                (p.kind == GeneratorKind::Empty ? std::string() : ", seed " + std::to_string(p.seed)));
   } catch (const std::exception& e) {
-    setMessage(std::string("cannot create the grid: ") + e.what());
+    reportError(std::string("cannot create the grid: ") + e.what());
   }
 }
 
@@ -380,104 +365,6 @@ void App::setConnectivity(Connectivity c) {
   Grid g = doc_.grid;
   g.setConnectivity(c);
   replaceGrid(std::move(g), doc_.start, doc_.goal, c == Connectivity::Four ? "4-connected" : "8-connected");
-}
-
-bool App::openFile(const std::string& path) {
-  try {
-    Document d;
-    if (fs::path(path).extension() == ".scen") {
-      // A scenario: open the map it names (next to it) at its first problem.
-      const auto entries = loadScenario(path);
-      if (entries.empty()) throw std::runtime_error(path + ": no scenario entries");
-      const fs::path map = fs::path(path).parent_path() / entries.front().map;
-      d = loadDocument(map.string());
-      if (d.grid.passable(entries.front().start.x, entries.front().start.y)) d.start = entries.front().start;
-      if (d.grid.passable(entries.front().goal.x, entries.front().goal.y)) d.goal = entries.front().goal;
-    } else {
-      d = loadDocument(path);
-    }
-    resetRun();
-    doc_ = std::move(d);
-    view_ = {};
-    ++editSerial_;
-    settings_.addRecent(doc_.path);
-    setMessage("opened " + doc_.path + " (" + std::to_string(doc_.grid.width()) + "x" +
-               std::to_string(doc_.grid.height()) + ")");
-    return true;
-  } catch (const std::exception& e) {
-    setMessage(std::string("cannot open: ") + e.what());
-    return false;
-  }
-}
-
-bool App::saveFile(const std::string& path) {
-  try {
-    saveDocument(doc_, path);
-    settings_.addRecent(path);
-    if (options_.persist) removeAutosave();
-    autosavedSerial_ = editSerial_;
-    setMessage("saved " + path + " (start/goal in " + sidecarPath(fs::path(path).filename().string()) + ")");
-    return true;
-  } catch (const std::exception& e) {
-    setMessage(std::string("cannot save: ") + e.what());
-    return false;
-  }
-}
-
-void App::writeAutosave() {
-  std::ostringstream map;
-  writeMap(map, doc_.grid);
-  fs::create_directories(configDir_);
-  writeFileAtomically(autosavePath(), map.str());
-  std::ostringstream info;
-  info << "path=" << doc_.path << "\nstart=" << doc_.start.x << "," << doc_.start.y << "\ngoal=" << doc_.goal.x << ","
-       << doc_.goal.y << "\nconnectivity=" << static_cast<int>(doc_.grid.connectivity()) << "\n";
-  writeFileAtomically(autosavePath() + ".info", info.str());
-  autosavedSerial_ = editSerial_;
-  lastAutosave_ = std::chrono::steady_clock::now();
-}
-
-void App::answerAutosave(bool restore) {
-  if (!offerAutosave_) return;
-  if (restore) restoreAutosave();
-  offerAutosave_ = false;
-  removeAutosave();
-}
-
-void App::removeAutosave() {
-  std::error_code ec;
-  fs::remove(autosavePath(), ec);
-  fs::remove(autosavePath() + ".info", ec);
-}
-
-void App::restoreAutosave() {
-  try {
-    std::ifstream in(autosavePath() + ".info");
-    std::string line, original;
-    Point s{0, 0}, g{0, 0};
-    Connectivity conn = Connectivity::Eight;
-    while (std::getline(in, line)) {
-      if (line.rfind("path=", 0) == 0) original = line.substr(5);
-      else if (line.rfind("start=", 0) == 0) std::sscanf(line.c_str() + 6, "%d,%d", &s.x, &s.y);
-      else if (line.rfind("goal=", 0) == 0) std::sscanf(line.c_str() + 5, "%d,%d", &g.x, &g.y);
-      else if (line == "connectivity=4") conn = Connectivity::Four;
-    }
-    Document d;
-    d.grid = loadMap(autosavePath(), conn);
-    d.start = s;
-    d.goal = g;
-    placeEndpoints(d.grid, d.start, d.goal);
-    d.path = original;
-    d.dirty = true;
-    resetRun();
-    doc_ = std::move(d);
-    view_ = {};
-    ++editSerial_;
-    setMessage("restored the unsaved map of the last session" + (original.empty() ? "" : " (" + original + ")"));
-  } catch (const std::exception& e) {
-    setMessage(std::string("cannot restore the autosave: ") + e.what());
-  }
-  offerAutosave_ = false;
 }
 
 // --- run options --------------------------------------------------------------
@@ -557,6 +444,19 @@ void App::noteAll(const std::string& line) {
 }
 
 void App::setMessage(std::string m) { message_ = std::move(m); }
+
+void App::inform(std::string m) {
+  messages_.push_back({m, false});
+  while (messages_.size() > kMaxMessages) messages_.pop_front();
+  setMessage(std::move(m));
+}
+
+void App::reportError(std::string m) {
+  std::fprintf(stderr, "replan: %s\n", m.c_str());
+  messages_.push_back({m, true});
+  while (messages_.size() > kMaxMessages) messages_.pop_front();
+  setMessage(std::move(m));
+}
 
 // --- drawing helpers ---------------------------------------------------------
 
@@ -640,8 +540,8 @@ void App::captureRecordingFrame() {
     writePanesPng((fs::path(recordDir_) / name).string());
     ++recordFrame_;
   } catch (const std::exception& e) {
-    stopRecording();
-    setMessage(std::string("recording stopped: ") + e.what());
+    recording_ = false;
+    reportError("recording stopped after " + std::to_string(recordFrame_) + " frames: " + e.what());
   }
 }
 
@@ -649,7 +549,7 @@ void App::startRecording(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) {
-    setMessage("cannot record into " + dir);
+    reportError("cannot record into " + dir + (ec ? ": " + ec.message() : ": not a folder"));
     return;
   }
   recordDir_ = dir;
@@ -657,13 +557,13 @@ void App::startRecording(const std::string& dir) {
   recording_ = true;
   recordFrame_ = 0;
   setMessage("recording frames into " + dir + " (one per step)");
-  captureRecordingFrame();
+  captureRecordingFrame();  // a folder that cannot be written stops the recording here, with the reason
 }
 
 void App::stopRecording() {
   if (!recording_) return;
   recording_ = false;
-  setMessage("recorded " + std::to_string(recordFrame_) + " frames into " + recordDir_);
+  inform("recorded " + std::to_string(recordFrame_) + " frames into " + recordDir_);
 }
 
 std::string App::screenshot(const std::string& pathIn) {
@@ -671,15 +571,18 @@ std::string App::screenshot(const std::string& pathIn) {
   if (path.empty()) {
     char stamp[64];
     const std::time_t t = std::time(nullptr);
-    std::strftime(stamp, sizeof stamp, "replan-%Y%m%d-%H%M%S.png", std::localtime(&t));
-    path = (fs::path(settings_.screenshotDir) / stamp).string();
+    std::strftime(stamp, sizeof stamp, "replan-%Y%m%d-%H%M%S", std::localtime(&t));
+    // Two screenshots in one second get their own files.
+    std::error_code ec;
+    for (int i = 1; i == 1 || fs::exists(path, ec); ++i)
+      path = (fs::path(settings_.screenshotDir) / (stamp + (i > 1 ? "-" + std::to_string(i) : "") + ".png")).string();
   }
   try {
     writePanesPng(path);
-    setMessage("screenshot: " + path);
+    inform("screenshot: " + path);
     return path;
   } catch (const std::exception& e) {
-    setMessage(std::string("screenshot failed: ") + e.what());
+    reportError(std::string("screenshot failed: ") + e.what());
     return "";
   }
 }

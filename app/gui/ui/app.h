@@ -6,6 +6,7 @@
 #pragma once
 
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -30,7 +31,17 @@ struct AppOptions {
   bool persist = true;             // false: never write settings or autosave (tests)
   std::vector<std::string> planners;  // registry ids: one = that planner, 2-4 = compare mode
   std::optional<bool> knownWorld;     // overrides the saved setting
+  double autosaveSeconds = 30.0;      // while there are unsaved changes
 };
+
+// A line of the Log panel's "Messages": what happened to files, and errors in full.
+struct AppMessage {
+  std::string text;
+  bool error = false;
+};
+
+// The answers of the "unsaved changes" prompt (before quitting or opening another map).
+enum class UnsavedAnswer : uint8_t { Save, Discard, Cancel };
 
 enum class Tool : uint8_t { Wall, Erase };
 
@@ -41,7 +52,6 @@ std::vector<render::Rect> layoutPanesFor(const render::Rect& area, int count, in
 
 class App {
  public:
-  static constexpr double kAutosaveSeconds = 30.0;  // while there are unsaved changes
   // Per-frame time for stepping a playing run: what is left of a 60 Hz frame.
   static constexpr double kFrameMillis = 1000.0 / 60.0, kHostMillis = 3.0;
   static constexpr double kMinStepMillis = 2.0, kMaxStepMillis = 12.0;
@@ -53,10 +63,21 @@ class App {
 
   // The whole UI for one frame. A GL context must be current.
   void frame();
-  // Ctrl+Q or File > Quit was chosen; the host closes the window.
+
+  // --- quitting (app_files.cpp) ----------------------------------------------
+  // Ctrl+Q, File > Quit and the host's window close: with unsaved changes
+  // this asks Save / Discard / Cancel first. Quitting writes the settings; if
+  // that fails the user is told once and the app keeps running.
+  void requestQuit();
+  // The session ends without asking (SIGTERM, SIGHUP, Ctrl+C in the
+  // terminal): unsaved changes go to the autosave, offered at the next start.
+  // If the autosave cannot be written the app keeps running and says so.
+  void quitToAutosave();
+  // True once quitting may go ahead: the host closes the window.
   bool wantsQuit() const { return quitRequested_; }
-  // Saves settings and, if the map has unsaved changes, the autosave that the
-  // next start offers to restore. Call once before the GL context goes away.
+  // Writes what quitting did not write yet (a host that ends without
+  // requestQuit, a test): the settings, and the autosave of unsaved changes;
+  // failures go to stderr. Call once before the GL context goes away.
   void shutdown();
 
   Settings& settings() { return settings_; }
@@ -86,7 +107,16 @@ class App {
   void setHeuristic(std::optional<Heuristic> h);
   void setTieBreak(TieBreak t);
   void setConnectivity(Connectivity c);
-  void newGrid(const GeneratorParams& p);  // undoable
+  void newGrid(const GeneratorParams& p);  // undoable; the new map is untitled
+  // --- files (app_files.cpp) ---------------------------------------------------
+  // What the menus and shortcuts do: asks before unsaved changes or another
+  // file would be lost.
+  void requestOpen(const std::string& path);  // unsaved changes: asks first
+  void save();                                // Ctrl+S: the document's file, or Save As when untitled
+  void saveAs();                              // the file dialog
+  void requestSave(const std::string& path);  // another existing file: asks before overwriting it
+  void requestRecording(const std::string& dir);  // a folder holding frames: asks before overwriting them
+  // Direct actions, no questions (the prompts end in these).
   bool openFile(const std::string& path);  // false + message on failure
   bool saveFile(const std::string& path);
   void startRecording(const std::string& dir);
@@ -118,6 +148,15 @@ class App {
   bool autosaveOffered() const { return offerAutosave_; }
   // The answer to "restore the unsaved map of the last session?".
   void answerAutosave(bool restore);
+  // The prompts that guard the user's files, and their answers (the buttons call these).
+  bool unsavedPromptOpen() const { return unsavedPromptOpen_; }
+  void answerUnsaved(UnsavedAnswer a);
+  bool overwritePromptOpen() const { return !overwriteTarget_.empty(); }
+  const std::string& overwriteTarget() const { return overwriteTarget_; }
+  void answerOverwrite(bool overwrite);
+  // File and system messages of this session, oldest first.
+  const std::deque<AppMessage>& messages() const { return messages_; }
+  bool fileDialogOpen() const { return fileDialog_.isOpen(); }
 
  private:
   struct Pane {
@@ -147,16 +186,29 @@ class App {
   void applyHistory(const Edit& e, EditSide side);
   void replaceGrid(Grid g, Point start, Point goal, const std::string& label);
   void noteAll(const std::string& line);
-  void setMessage(std::string m);
+  void setMessage(std::string m);      // the status line only
+  void inform(std::string m);          // status line and Messages
+  void reportError(std::string m);     // status line, Messages and stderr, in full
   void applyRunConfig(const std::function<void(RunConfig&)>& change);
   render::GridScene sceneFor(const Pane& p) const;
   render::DrawStyle drawStyle() const;
   void captureRecordingFrame();
   void writePanesPng(const std::string& path);  // throws on failure
-  void writeAutosave();
+  void markEdited();
+
+  // app_files.cpp
+  enum class Pending : uint8_t { None, Quit, Open };  // what waits for the unsaved changes to be dealt with
+  void askUnsaved(Pending what, const std::string& path = "");
+  void continuePending();
+  void dropPending(const std::string& why);
+  bool finishQuit(bool discard);
+  void writeAutosave();  // throws on failure
+  bool autosaveNow();    // false + reportError on failure
   void removeAutosave();
   void restoreAutosave();
-  void markEdited();
+  void setAsideUnreadableAutosave();
+  bool writeSettingsFile();
+  void drawFilePrompts();
   std::string settingsPath() const;
   std::string autosavePath() const;
 
@@ -210,6 +262,13 @@ class App {
 
   FileDialog fileDialog_;
   enum class FileAction : uint8_t { None, Open, Save, RecordDir } fileAction_ = FileAction::None;
+  Pending pending_ = Pending::None;
+  std::string pendingPath_;          // the file to open after the prompt
+  bool unsavedPromptOpen_ = false;   // the prompt shows (pending_ may also wait for a Save As)
+  bool openUnsavedPopup_ = false;
+  std::string overwriteTarget_;      // a file (or frames folder) the user is asked about
+  FileAction overwriteAction_ = FileAction::None;
+  bool openOverwritePopup_ = false;
   bool showNewGrid_ = false;
   bool openNewGridPopup_ = false;
   GeneratorParams genParams_;
@@ -219,6 +278,10 @@ class App {
   bool offerAutosave_ = false;
   bool openAutosavePopup_ = false;
   bool quitRequested_ = false;
+  bool persisted_ = false;                // quitting wrote settings and autosave (or discarded it)
+  bool settingsFailureShown_ = false;     // a second Quit goes ahead without the settings
+  bool autosaveUnreadable_ = false;       // its restore failed: the files stay, never overwritten
+  std::string lastAutosaveError_;
   bool styleApplied_ = false;
   bool appliedPresentation_ = false;
   std::string appliedTheme_;
@@ -230,6 +293,7 @@ class App {
   std::vector<std::unique_ptr<render::GridRenderer>> captureRenderers_;
 
   std::string message_;
+  std::deque<AppMessage> messages_;
   uint64_t editSerial_ = 0;
   uint64_t autosavedSerial_ = 0;
   std::chrono::steady_clock::time_point lastAutosave_ = std::chrono::steady_clock::now();

@@ -75,20 +75,10 @@ void App::drawMenuBar() {
       for (const std::string& f : settings_.recentFiles)
         if (ImGui::MenuItem(f.c_str())) chosen = f;
       ImGui::EndMenu();
-      if (!chosen.empty()) openFile(chosen);
+      if (!chosen.empty()) requestOpen(chosen);
     }
-    if (ImGui::MenuItem("Save", "Ctrl+S")) {
-      if (doc_.path.empty()) {
-        fileAction_ = FileAction::Save;
-        fileDialog_.open(FileDialog::Mode::Save, "Save map as", "untitled.map");
-      } else {
-        saveFile(doc_.path);
-      }
-    }
-    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) {
-      fileAction_ = FileAction::Save;
-      fileDialog_.open(FileDialog::Mode::Save, "Save map as", doc_.path.empty() ? "untitled.map" : doc_.path);
-    }
+    if (ImGui::MenuItem("Save", "Ctrl+S")) save();
+    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) saveAs();
     ImGui::Separator();
     if (ImGui::MenuItem(recording_ ? "Stop recording" : "Record frames...", recording_ ? "Esc" : nullptr)) {
       if (recording_) stopRecording();
@@ -99,7 +89,7 @@ void App::drawMenuBar() {
     }
     if (ImGui::MenuItem("Screenshot", "F12")) screenshot();
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) quitRequested_ = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -331,6 +321,20 @@ void App::drawSidePanel(const render::Rect& area) {
   ImGui::BeginChild("code", ImVec2(0, avail * 0.55f), true, ImGuiWindowFlags_HorizontalScrollbar);
   drawPseudoCode(run);
   ImGui::EndChild();
+  if (!messages_.empty()) {
+    // Files and errors, in full (the status line clips them).
+    ImGui::TextUnformatted("Messages");
+    const float lineH = ImGui::GetTextLineHeightWithSpacing();
+    const float h = std::min(static_cast<float>(messages_.size()), 4.0f) * lineH + lineH * 0.6f;
+    ImGui::BeginChild("messages", ImVec2(0, h), true);
+    for (const AppMessage& m : messages_) {
+      if (m.error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
+      ImGui::TextWrapped("%s", m.text.c_str());
+      if (m.error) ImGui::PopStyleColor();
+    }
+    if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 2.0f) ImGui::SetScrollHereY(1.0f);
+    ImGui::EndChild();
+  }
   ImGui::TextUnformatted("Log");
   ImGui::BeginChild("log", ImVec2(0, 0), true, ImGuiWindowFlags_HorizontalScrollbar);
   drawLog(run);
@@ -408,15 +412,7 @@ void App::drawNewGridDialog() {
 }
 
 void App::drawDialogs() {
-  if (auto chosen = fileDialog_.draw()) {
-    switch (fileAction_) {
-      case FileAction::Open: openFile(*chosen); break;
-      case FileAction::Save: saveFile(*chosen); break;
-      case FileAction::RecordDir: startRecording(*chosen); break;
-      case FileAction::None: break;
-    }
-    fileAction_ = FileAction::None;
-  }
+  drawFilePrompts();
   drawNewGridDialog();
   if (openAutosavePopup_) {
     ImGui::OpenPopup("Restore unsaved map?");

@@ -70,14 +70,11 @@ void App::frame() {
   // Smoothed, so one slow frame (a file dialog) does not stall the run.
   uiMillis_ += 0.2 * (std::max(0.0, frameMillis - lastStepMillis_) - uiMillis_);
 
-  if (options_.persist && doc_.dirty && editSerial_ != autosavedSerial_ &&
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - lastAutosave_).count() > kAutosaveSeconds) {
-    try {
-      writeAutosave();
-    } catch (const std::exception& e) {
-      setMessage(std::string("autosave failed: ") + e.what());
-      lastAutosave_ = std::chrono::steady_clock::now();
-    }
+  if (options_.persist && doc_.dirty && editSerial_ != autosavedSerial_ && !quitRequested_ &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - lastAutosave_).count() >=
+          options_.autosaveSeconds) {
+    lastAutosave_ = std::chrono::steady_clock::now();
+    autosaveNow();  // a failure is shown (once per cause); the edits stay, and quitting will not drop them
   }
 }
 
@@ -314,20 +311,13 @@ void App::handleShortcuts() {
   if (io.KeyCtrl) {
     if (pressed('Z', true)) io.KeyShift ? redo() : undo();
     if (pressed('Y', true)) redo();
-    if (pressed('S')) {
-      if (io.KeyShift || doc_.path.empty()) {
-        fileAction_ = FileAction::Save;
-        fileDialog_.open(FileDialog::Mode::Save, "Save map as", doc_.path.empty() ? "untitled.map" : doc_.path);
-      } else {
-        saveFile(doc_.path);
-      }
-    }
+    if (pressed('S')) io.KeyShift ? saveAs() : save();
     if (pressed('O')) {
       fileAction_ = FileAction::Open;
       fileDialog_.open(FileDialog::Mode::Open, "Open map", doc_.path);
     }
     if (pressed('N')) openNewGridPopup_ = true;
-    if (pressed('Q')) quitRequested_ = true;
+    if (pressed('Q')) requestQuit();
     return;
   }
   // Space toggles play when released, unless it was held to pan with the mouse.

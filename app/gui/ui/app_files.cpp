@@ -1,0 +1,417 @@
+// Everything that touches the user's files: opening and saving maps with the
+// prompts that keep unsaved changes and other files from being lost, the
+// autosave and its restore, the settings file, and quitting.
+#include <imgui.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+#include "app.h"
+#include "replan/map_io.h"
+
+namespace fs = std::filesystem;
+
+namespace replan::ui {
+
+namespace {
+
+constexpr const char* kUnsavedPopup = "Unsaved changes";
+constexpr const char* kOverwritePopup = "Overwrite?";
+
+bool pathExists(const std::string& p) {
+  std::error_code ec;
+  return fs::exists(fs::symlink_status(p, ec));
+}
+
+// The same file, also when it does not exist yet.
+bool samePath(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty()) return false;
+  std::error_code ea, eb;
+  const fs::path ca = fs::weakly_canonical(a, ea), cb = fs::weakly_canonical(b, eb);
+  return !ea && !eb && ca == cb;
+}
+
+// frame_NNNNN.png files a recording into `dir` would overwrite.
+int recordedFramesIn(const std::string& dir) {
+  int n = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    n += name.rfind("frame_", 0) == 0 && it->path().extension() == ".png";
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string App::settingsPath() const { return configDir_ + "/settings.ini"; }
+std::string App::autosavePath() const { return configDir_ + "/autosave.map"; }
+
+// --- opening and saving --------------------------------------------------------
+
+bool App::openFile(const std::string& path) {
+  try {
+    Document d;
+    if (fs::path(path).extension() == ".scen") {
+      // A scenario: open the map it names (next to it) at its first problem.
+      requireRegularFile(path);
+      const auto entries = loadScenario(path);
+      if (entries.empty()) throw std::runtime_error(path + ": no scenario entries");
+      const fs::path map = fs::path(path).parent_path() / entries.front().map;
+      d = loadDocument(map.string());
+      if (d.grid.passable(entries.front().start.x, entries.front().start.y)) d.start = entries.front().start;
+      if (d.grid.passable(entries.front().goal.x, entries.front().goal.y)) d.goal = entries.front().goal;
+    } else {
+      d = loadDocument(path);
+    }
+    resetRun();
+    doc_ = std::move(d);
+    view_ = {};
+    ++editSerial_;
+    autosavedSerial_ = editSerial_;
+    settings_.addRecent(doc_.path);
+    inform("opened " + doc_.path + " (" + std::to_string(doc_.grid.width()) + "x" +
+           std::to_string(doc_.grid.height()) + ")");
+    return true;
+  } catch (const std::exception& e) {
+    reportError(std::string("cannot open: ") + e.what());
+    return false;
+  }
+}
+
+bool App::saveFile(const std::string& path) {
+  try {
+    saveDocument(doc_, path);
+    settings_.addRecent(path);
+    if (options_.persist) removeAutosave();
+    autosavedSerial_ = editSerial_;
+    inform("saved " + path + " (start/goal in " + sidecarPath(fs::path(path).filename().string()) + ")");
+    return true;
+  } catch (const std::exception& e) {
+    reportError(std::string("cannot save: ") + e.what() + " (the file on disk is unchanged)");
+    return false;
+  }
+}
+
+void App::requestOpen(const std::string& path) {
+  if (doc_.dirty) askUnsaved(Pending::Open, path);
+  else openFile(path);
+}
+
+void App::save() {
+  if (doc_.path.empty()) saveAs();
+  else if (saveFile(doc_.path)) continuePending();
+  else dropPending("the map was not saved");
+}
+
+void App::saveAs() {
+  std::string start = doc_.path;
+  if (start.empty()) {
+    // Untitled: never the name of the map opened before; the folder of the last file used.
+    const fs::path folder = settings_.recentFiles.empty() ? fs::path() : fs::path(settings_.recentFiles.front()).parent_path();
+    start = (folder / "untitled.map").string();
+  }
+  fileAction_ = FileAction::Save;
+  fileDialog_.open(FileDialog::Mode::Save, "Save map as", start);
+}
+
+void App::requestSave(const std::string& path) {
+  if (!samePath(path, doc_.path) && (pathExists(path) || pathExists(sidecarPath(path)))) {
+    overwriteTarget_ = path;
+    overwriteAction_ = FileAction::Save;
+    openOverwritePopup_ = true;
+    return;
+  }
+  if (saveFile(path)) continuePending();
+  else dropPending("the map was not saved");
+}
+
+void App::requestRecording(const std::string& dir) {
+  if (recordedFramesIn(dir) > 0) {
+    overwriteTarget_ = dir;
+    overwriteAction_ = FileAction::RecordDir;
+    openOverwritePopup_ = true;
+    return;
+  }
+  startRecording(dir);
+}
+
+void App::answerOverwrite(bool overwrite) {
+  if (overwriteTarget_.empty()) return;
+  const std::string target = std::exchange(overwriteTarget_, std::string());
+  const FileAction action = std::exchange(overwriteAction_, FileAction::None);
+  if (!overwrite) {
+    setMessage(target + " was left as it is");
+    dropPending("the map was not saved");
+    return;
+  }
+  if (action == FileAction::RecordDir) {
+    startRecording(target);
+  } else if (saveFile(target)) {
+    continuePending();
+  } else {
+    dropPending("the map was not saved");
+  }
+}
+
+// --- the unsaved-changes prompt --------------------------------------------------
+
+void App::askUnsaved(Pending what, const std::string& path) {
+  pending_ = what;
+  pendingPath_ = path;
+  unsavedPromptOpen_ = true;
+  openUnsavedPopup_ = true;
+}
+
+void App::answerUnsaved(UnsavedAnswer a) {
+  if (!unsavedPromptOpen_) return;
+  unsavedPromptOpen_ = false;
+  switch (a) {
+    case UnsavedAnswer::Cancel:
+      dropPending("");
+      break;
+    case UnsavedAnswer::Discard: {
+      const Pending what = std::exchange(pending_, Pending::None);
+      if (what == Pending::Quit) {
+        finishQuit(true);
+      } else if (what == Pending::Open && openFile(pendingPath_) && options_.persist) {
+        removeAutosave();  // the discarded changes' autosave
+      }
+      break;
+    }
+    case UnsavedAnswer::Save:
+      save();  // untitled: the Save As dialog, and pending_ waits for it
+      break;
+  }
+}
+
+void App::continuePending() {
+  const Pending what = std::exchange(pending_, Pending::None);
+  if (what == Pending::Quit) finishQuit(false);
+  else if (what == Pending::Open) openFile(pendingPath_);
+}
+
+void App::dropPending(const std::string& why) {
+  if (unsavedPromptOpen_) return;  // asked anew (its popup replaced this one): the answer decides
+  const Pending what = std::exchange(pending_, Pending::None);
+  if (what == Pending::None) return;
+  inform(std::string(what == Pending::Quit ? "quit cancelled" : "open cancelled") + (why.empty() ? "" : ": " + why));
+}
+
+// --- quitting ----------------------------------------------------------------------
+
+void App::requestQuit() {
+  if (quitRequested_ || unsavedPromptOpen_) return;
+  if (doc_.dirty) askUnsaved(Pending::Quit);
+  else finishQuit(false);
+}
+
+void App::quitToAutosave() {
+  if (!quitRequested_) finishQuit(false);
+}
+
+bool App::finishQuit(bool discard) {
+  if (options_.persist) {
+    if (doc_.dirty && !discard) {
+      if (!autosaveNow()) {
+        reportError("not quitting: the unsaved changes could not be autosaved (" + lastAutosaveError_ +
+                    "); use File > Save as (e.g. on another disk), or quit and choose Discard");
+        return false;
+      }
+    } else if (!offerAutosave_) {  // an autosave not yet answered stays for the next start
+      removeAutosave();
+    }
+    if (!writeSettingsFile() && !settingsFailureShown_) {
+      settingsFailureShown_ = true;
+      reportError("not quitting yet, so you can read this: the settings were not saved; quit again to quit without them");
+      return false;
+    }
+  }
+  persisted_ = true;
+  quitRequested_ = true;
+  return true;
+}
+
+void App::shutdown() {
+  if (shutDown_) return;
+  shutDown_ = true;
+  if (options_.persist && !persisted_) {
+    // Nobody can be asked any more (the host ended without requestQuit, or a
+    // test): unsaved changes go to the autosave; failures reach stderr.
+    if (doc_.dirty) autosaveNow();
+    else if (!offerAutosave_) removeAutosave();
+    writeSettingsFile();
+  }
+  for (auto& p : panes_) p->renderer.releaseTexture();
+  for (auto& r : captureRenderers_) r->releaseTexture();
+}
+
+bool App::writeSettingsFile() {
+  try {
+    saveSettings(settingsPath(), settings_);
+    return true;
+  } catch (const std::exception& e) {
+    reportError(std::string("cannot save the settings: ") + e.what());
+    return false;
+  }
+}
+
+// --- the autosave --------------------------------------------------------------------
+
+void App::writeAutosave() {
+  std::ostringstream map;
+  writeMap(map, doc_.grid);
+  std::ostringstream info;
+  info << "path=" << doc_.path << "\nstart=" << doc_.start.x << "," << doc_.start.y << "\ngoal=" << doc_.goal.x << ","
+       << doc_.goal.y << "\nconnectivity=" << static_cast<int>(doc_.grid.connectivity()) << "\n";
+  fs::create_directories(configDir_);
+  if (autosaveUnreadable_) setAsideUnreadableAutosave();
+  writeFilesTogether({{autosavePath(), map.str()}, {autosavePath() + ".info", info.str()}});
+  autosavedSerial_ = editSerial_;
+  lastAutosave_ = std::chrono::steady_clock::now();
+}
+
+bool App::autosaveNow() {
+  try {
+    writeAutosave();
+    lastAutosaveError_.clear();
+    return true;
+  } catch (const std::exception& e) {
+    const std::string why = e.what();
+    // Once per cause: the timer retries every few seconds.
+    if (why != lastAutosaveError_)
+      reportError("autosave failed: " + why + "; the unsaved changes are only in this window");
+    lastAutosaveError_ = why;
+    return false;
+  }
+}
+
+void App::setAsideUnreadableAutosave() {
+  // A new autosave must not overwrite the one that could not be restored.
+  fs::path aside;
+  for (int i = 1;; ++i) {
+    aside = fs::path(configDir_) / ("autosave-unreadable" + (i > 1 ? "-" + std::to_string(i) : "") + ".map");
+    if (!pathExists(aside.string()) && !pathExists(aside.string() + ".info")) break;
+  }
+  for (const std::string& suffix : {std::string(), std::string(".info")}) {
+    std::error_code ec;
+    if (!pathExists(autosavePath() + suffix)) continue;
+    fs::rename(autosavePath() + suffix, aside.string() + suffix, ec);
+    if (ec) throw std::runtime_error("cannot set aside " + autosavePath() + suffix + ": " + ec.message());
+  }
+  autosaveUnreadable_ = false;
+  inform("the autosave that could not be restored is kept as " + aside.string());
+}
+
+void App::answerAutosave(bool restore) {
+  if (!offerAutosave_) return;
+  offerAutosave_ = false;
+  if (restore) restoreAutosave();  // kept on disk until the map is saved or discarded
+  else removeAutosave();
+}
+
+void App::removeAutosave() {
+  if (autosaveUnreadable_) return;  // the user may still want to rescue it by hand
+  std::error_code ec;
+  fs::remove(autosavePath(), ec);
+  fs::remove(autosavePath() + ".info", ec);
+}
+
+void App::restoreAutosave() {
+  try {
+    requireRegularFile(autosavePath());
+    if (pathExists(autosavePath() + ".info")) requireRegularFile(autosavePath() + ".info");
+    std::ifstream in(autosavePath() + ".info");
+    std::string line, original;
+    Point s{0, 0}, g{0, 0};
+    Connectivity conn = Connectivity::Eight;
+    while (std::getline(in, line)) {
+      if (line.rfind("path=", 0) == 0) original = line.substr(5);
+      else if (line.rfind("start=", 0) == 0) std::sscanf(line.c_str() + 6, "%d,%d", &s.x, &s.y);
+      else if (line.rfind("goal=", 0) == 0) std::sscanf(line.c_str() + 5, "%d,%d", &g.x, &g.y);
+      else if (line == "connectivity=4") conn = Connectivity::Four;
+    }
+    Document d;
+    d.grid = loadMap(autosavePath(), conn);
+    d.start = s;
+    d.goal = g;
+    placeEndpoints(d.grid, d.start, d.goal);
+    d.path = original;
+    d.dirty = true;
+    resetRun();
+    doc_ = std::move(d);
+    view_ = {};
+    ++editSerial_;
+    autosavedSerial_ = editSerial_;  // what is on disk
+    inform("restored the unsaved map of the last session" + (original.empty() ? "" : " (" + original + ")"));
+  } catch (const std::exception& e) {
+    autosaveUnreadable_ = true;
+    reportError(std::string("cannot restore the autosave: ") + e.what() + "; it stays in " + configDir_ +
+                " (offered again at the next start)");
+  }
+}
+
+// --- the dialogs -------------------------------------------------------------------------
+
+void App::drawFilePrompts() {
+  if (auto chosen = fileDialog_.draw()) {
+    switch (std::exchange(fileAction_, FileAction::None)) {
+      case FileAction::Open: requestOpen(*chosen); break;
+      case FileAction::Save: requestSave(*chosen); break;
+      case FileAction::RecordDir: requestRecording(*chosen); break;
+      case FileAction::None: break;
+    }
+  } else if (fileAction_ != FileAction::None && !fileDialog_.isOpen()) {
+    // Closed without a choice; a Save As that a quit or open waited for cancels it.
+    if (fileAction_ == FileAction::Save && !unsavedPromptOpen_) dropPending("the map was not saved");
+    fileAction_ = FileAction::None;
+  }
+
+  const bool escape = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  if (openUnsavedPopup_) {
+    ImGui::OpenPopup(kUnsavedPopup);
+    openUnsavedPopup_ = false;
+  }
+  if (ImGui::BeginPopupModal(kUnsavedPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has unsaved changes.", doc_.displayName().c_str());
+    if (pending_ == Pending::Open)
+      ImGui::Text("Save them before opening %s?", fs::path(pendingPath_).filename().string().c_str());
+    else
+      ImGui::TextUnformatted("Save them before quitting?");
+    if (ImGui::Button("Save") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) answerUnsaved(UnsavedAnswer::Save);
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) answerUnsaved(UnsavedAnswer::Discard);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || escape) answerUnsaved(UnsavedAnswer::Cancel);
+    if (!unsavedPromptOpen_) ImGui::CloseCurrentPopup();  // answered, also through answerUnsaved()
+    ImGui::EndPopup();
+  } else if (unsavedPromptOpen_) {
+    answerUnsaved(UnsavedAnswer::Cancel);  // closed some other way: nothing is lost
+  }
+
+  if (openOverwritePopup_) {
+    ImGui::OpenPopup(kOverwritePopup);
+    openOverwritePopup_ = false;
+  }
+  if (ImGui::BeginPopupModal(kOverwritePopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (overwriteAction_ == FileAction::RecordDir) {
+      ImGui::Text("%s already holds %d recorded frames.", overwriteTarget_.c_str(), recordedFramesIn(overwriteTarget_));
+      ImGui::TextUnformatted("Record over them (from frame_00000.png on)?");
+    } else {
+      ImGui::Text("%s already exists.", overwriteTarget_.c_str());
+      ImGui::TextUnformatted("Replace it (and its start/goal sidecar) with this map?");
+    }
+    if (ImGui::Button("Overwrite")) answerOverwrite(true);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || escape) answerOverwrite(false);
+    if (overwriteTarget_.empty()) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  } else if (!overwriteTarget_.empty()) {
+    answerOverwrite(false);
+  }
+}
+
+}  // namespace replan::ui
