@@ -212,7 +212,7 @@ TEST_CASE("quitting with unsaved changes asks: Cancel keeps running with the edi
   REQUIRE(!fs::exists(config / "autosave.map"));  // discarded means discarded
 }
 
-TEST_CASE("Save in the quit prompt saves and then quits; untitled maps ask for a name first") {
+TEST_CASE("Save in the quit prompt saves and then quits, untitled maps ask for a name first") {
   const fs::path dir = scratch("quit-save");
   SECTION("a map with a file") {
     Harness h;
@@ -305,7 +305,7 @@ TEST_CASE("opening another map with unsaved changes asks first") {
   REQUIRE(!h.app().document().dirty);
 }
 
-TEST_CASE("a failed autosave is shown and keeps the edits; quitting then waits instead of losing them") {
+TEST_CASE("a failed autosave is shown and keeps the edits, quitting then waits instead of losing them") {
   const fs::path config = unwritableConfig(scratch("autosave-fails"));
   Harness h(1280, 800, config.string(), [](ui::AppOptions& o) { o.autosaveSeconds = 0; });
   paintSomething(h);
@@ -336,7 +336,7 @@ TEST_CASE("a failed autosave is shown and keeps the edits; quitting then waits i
   REQUIRE(h.app().wantsQuit());
 }
 
-TEST_CASE("a failed settings write is shown; the next quit goes ahead") {
+TEST_CASE("a failed settings write is shown, the next quit goes ahead") {
   const fs::path config = unwritableConfig(scratch("settings-fail"));
   Harness h(1280, 800, config.string());
   h.app().requestQuit();  // nothing unsaved: straight to the settings

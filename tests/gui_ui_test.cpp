@@ -140,7 +140,7 @@ TEST_CASE("dragging the goal mid-run: the agent keeps its place and knowledge an
   REQUIRE(nav->agent() == Point{18, 5});
 }
 
-TEST_CASE("dragging the start mid-run puts the agent there; D* Lite repairs, keeping its search") {
+TEST_CASE("dragging the start mid-run puts the agent there, D* Lite repairs keeping its search") {
   Harness h;
   const Navigator* nav = runFewMoves(h, "dstar-lite", true, 2);
   const uint64_t searches = h.app().pane(0).result().searches;
