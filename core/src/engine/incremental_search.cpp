@@ -143,10 +143,24 @@ void IncrementalPlanner<Policy>::rekeyOpenList() {
 // h towards the search's target: the goal (LPA*), or the start the keys were
 // computed for, s_last (D* Lite).
 template <class Policy>
+template <Heuristic H>
 FixedCost IncrementalPlanner<Policy>::hOf(uint32_t p) const {
   const int y = rowOf(p), x = int(p) - y * stride_;
   const Point t = Policy::kForward ? problem_.goal : keyedStart_;
-  return search::fixedHeuristic(heuristic_, x - 1 - t.x, y - 1 - t.y);
+  if constexpr (H == kRuntimeH) return search::fixedHeuristic(heuristic_, x - 1 - t.x, y - 1 - t.y);
+  else return search::fixedHeuristic<H>(x - 1 - t.x, y - 1 - t.y);
+}
+
+template <class Policy>
+template <class F>
+void IncrementalPlanner<Policy>::withHeuristic(F&& f) {
+  switch (heuristic_) {
+    case Heuristic::Manhattan: return f.template operator()<Heuristic::Manhattan>();
+    case Heuristic::Octile: return f.template operator()<Heuristic::Octile>();
+    case Heuristic::Euclidean: return f.template operator()<Heuristic::Euclidean>();
+    case Heuristic::Chebyshev: return f.template operator()<Heuristic::Chebyshev>();
+    case Heuristic::Zero: return f.template operator()<Heuristic::Zero>();
+  }
 }
 
 // The h a cell shows: to the goal (LPA*) or to the current start (D* Lite).
@@ -158,11 +172,12 @@ double IncrementalPlanner<Policy>::hView(uint32_t p) const {
 }
 
 template <class Policy>
+template <Heuristic H>
 HeapKey IncrementalPlanner<Policy>::keyFor(uint32_t p) const {
   const FixedCost m = std::min(g(p), rhs(p));
   if (m == kFixedInf) return {uint64_t(kFixedInf), uint64_t(kFixedInf)};
   if (zeroH_) return {uint64_t(m), uint64_t(m)};
-  return {uint64_t(m + hOf(p) + km_), uint64_t(m)};
+  return {uint64_t(m + hOf<H>(p) + km_), uint64_t(m)};
 }
 
 template <class Policy>
@@ -187,10 +202,11 @@ void IncrementalPlanner<Policy>::syncStart() {
 }
 
 template <class Policy>
+template <Heuristic H>
 void IncrementalPlanner<Policy>::updateVertex(uint32_t s) {
   CellState& c = touch(s);
   if (c.g != c.rhs) {
-    const HeapKey k = keyFor(s);
+    const HeapKey k = keyFor<H>(s);
     const bool over = c.rhs < c.g;
     if (c.heapPos != IndexedHeap::kAbsent) {
       const IndexedHeap::Entry& e = open_.entryAt(c.heapPos);
@@ -225,10 +241,11 @@ FixedCost IncrementalPlanner<Policy>::lowestRhs(uint32_t s) const {
 // keeps the search going (an overconsistent vertex with the target's k1
 // cannot lower the target's cost: it would reach it at >= that cost).
 template <class Policy>
+template <Heuristic H>
 bool IncrementalPlanner<Policy>::searchDone() const {
   if (g(targetP_) < rhs(targetP_)) return false;
   if (open_.empty()) return true;
-  const HeapKey kt = keyFor(targetP_);
+  const HeapKey kt = keyFor<H>(targetP_);
   const IndexedHeap::Entry& top = open_.topEntry();
   if (deep_ && top.k1 == kt.k1) return top.over;
   return !keyBefore(open_.keyOf(top), kt);
@@ -238,12 +255,30 @@ template <class Policy>
 Status IncrementalPlanner<Policy>::step() {
   if (status_ != Status::Searching) return status_;
   syncStart();
+  withHeuristic([this]<Heuristic H>() { stepOnce<H>(); });
+  return status_;
+}
+
+// The same expansions as step(), without the per-step dispatch.
+template <class Policy>
+Status IncrementalPlanner<Policy>::run() {
+  if (status_ != Status::Searching) return status_;
+  syncStart();
+  withHeuristic([this]<Heuristic H>() {
+    while (status_ == Status::Searching) stepOnce<H>();
+  });
+  return status_;
+}
+
+template <class Policy>
+template <Heuristic H>
+void IncrementalPlanner<Policy>::stepOnce() {
   for (;;) {
-    if (searchDone() && tryFinish()) return status_;
+    if (searchDone<H>() && tryFinish()) return;
     const uint32_t u = open_.top();
     if constexpr (Policy::kUsesKm) {
       // A key computed before k_m grew is only a lower bound: refresh it first.
-      const HeapKey kOld = open_.keyOf(open_.topEntry()), kNew = keyFor(u);
+      const HeapKey kOld = open_.keyOf(open_.topEntry()), kNew = keyFor<H>(u);
       if (keyBefore(kOld, kNew)) {
         open_.update(st_.data(), u, kNew, open_.topEntry().over);
         ++stats_.generated;
@@ -251,16 +286,16 @@ Status IncrementalPlanner<Policy>::step() {
         continue;
       }
     }
-    expand(u);
+    expand<H>(u);
     // With a consistent heuristic no vertex is expanded more than twice per search.
     if (!zeroH_ && ++searchExpanded_ > 2 * st_.size()) useZeroHeuristic();
     break;
   }
-  if (searchDone()) tryFinish();
-  return status_;
+  if (searchDone<H>()) tryFinish();
 }
 
 template <class Policy>
+template <Heuristic H>
 void IncrementalPlanner<Policy>::expand(uint32_t u) {
   ++stats_.expanded;
   forgetPath();
@@ -286,7 +321,7 @@ void IncrementalPlanner<Policy>::expand(uint32_t u) {
         CellState& cs = touch(s);
         if (c < cs.rhs) cs.rhs = c;
       }
-      updateVertex(s);
+      updateVertex<H>(s);
     }
   } else {
     // Underconsistent: forget g; neighbours whose rhs came from u look again.
@@ -298,9 +333,9 @@ void IncrementalPlanner<Policy>::expand(uint32_t u) {
       if (!((legal >> d) & 1u)) continue;
       const uint32_t s = u + offset_[d];
       if (s != rootP_ && rhs(s) == gOld + moveCost(d)) touch(s).rhs = lowestRhs(s);
-      updateVertex(s);
+      updateVertex<H>(s);
     }
-    updateVertex(u);
+    updateVertex<H>(u);
   }
 }
 

@@ -71,6 +71,8 @@ namespace replan::incremental {
 using search::FixedCost;
 using search::kFixedInf;
 
+inline constexpr Heuristic kRuntimeH = static_cast<Heuristic>(255);
+
 struct LpaPolicy {
   static constexpr bool kForward = true, kUsesKm = false;
   static constexpr std::string_view kId = "lpa";
@@ -90,6 +92,7 @@ class IncrementalPlanner final : public Planner {
 
   void reset(const Problem& problem) override;
   Status step() override;
+  Status run() override;
   std::vector<Cell> path() const override;
   Cell nextCell() const override;
   CellView cellView(Cell c) const override;
@@ -110,15 +113,26 @@ class IncrementalPlanner final : public Planner {
   bool gridReshaped() const;
   // Brings the search up to the current start: k_m (D* Lite), the root (LPA*).
   void syncStart();
+  // The hot members take the heuristic as a template argument (step() and
+  // run() dispatch once); kRuntimeH reads heuristic_ instead.
+  template <Heuristic H = kRuntimeH>
   bool searchDone() const;
+  template <Heuristic H>
+  void stepOnce();
   void useZeroHeuristic(bool on = true);
   void rekeyOpenList();
   bool tryFinish();
+  template <Heuristic H = kRuntimeH>
   void expand(uint32_t u);
+  template <Heuristic H = kRuntimeH>
   void updateVertex(uint32_t s);
   FixedCost lowestRhs(uint32_t s) const;
+  template <Heuristic H = kRuntimeH>
   HeapKey keyFor(uint32_t p) const;
+  template <Heuristic H = kRuntimeH>
   FixedCost hOf(uint32_t p) const;
+  template <class F>
+  void withHeuristic(F&& f);
   double hView(uint32_t p) const;
   // The walk of path() into walk_ (root end last for LPA*); marks kOnPath.
   void ensurePath() const;
