@@ -6,9 +6,15 @@
 #include <iostream>
 #include <sstream>
 
+#include "output.h"
 #include "replan/map_io.h"
 
 namespace replan::cli {
+
+const char* const kExitCodes =
+    "Exit codes: 0 success; 1 an output could not be written (standard output or a file: full disk, closed\n"
+    "pipe, no permission), the reason on stderr; 2 bad input: an option, or a file it names (file:line: reason\n"
+    "on stderr). Nothing is written before the options are checked.";
 
 Args::Args(std::string command, std::string summary) : command_(std::move(command)), summary_(std::move(summary)) {}
 
@@ -189,6 +195,7 @@ std::string Args::help() const {
   }
   line("--help", "show this help");
   for (const std::string& n : notes_) out << '\n' << n << '\n';
+  out << '\n' << kExitCodes << '\n';
   return out.str();
 }
 
@@ -196,10 +203,16 @@ int runCommand(Args& args, int argc, char** argv, const std::function<int()>& bo
   const std::string prefix = "replan-cli " + args.command() + ": ";
   try {
     if (!args.parse(argc, argv)) {
-      std::cout << args.help();
+      printText(args.help());
+      flushOutput();
       return 0;
     }
-    return body();
+    const int code = body();
+    flushOutput();  // what is still buffered must get out too, or the exit code says it did not
+    return code;
+  } catch (const OutputError& e) {
+    std::cerr << prefix << e.what() << '\n';
+    return 1;
   } catch (const MapError& e) {
     // "file:line: reason" first on the line, so editors can jump to it.
     std::cerr << e.what() << '\n';

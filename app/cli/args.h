@@ -90,11 +90,15 @@ class Args {
   std::map<std::string, std::string> values_;
 };
 
+// The paragraph on exit codes that ends every subcommand's --help.
+extern const char* const kExitCodes;
+
 // Parses, runs `body` and turns every outcome into an exit code:
 //   --help            -> help on stdout, 0
+//   OutputError (stdout or a file could not be written) -> "replan-cli CMD: writing ...: reason" on stderr, 1
 //   ArgError, MapError, std::invalid_argument (bad input) -> "replan-cli CMD: message" on stderr, 2
-//   any other exception (a bug or an unfinished part) -> "replan-cli CMD: internal error: ..." on stderr, 1
-// Otherwise the body's return value.
+//   any other exception (a bug) -> "replan-cli CMD: internal error: ..." on stderr, 1
+// Otherwise the body's return value, once stdout is flushed (a failed flush is an OutputError).
 int runCommand(Args& args, int argc, char** argv, const std::function<int()>& body);
 
 }  // namespace replan::cli

@@ -8,6 +8,7 @@
 #include "bench_report.h"
 #include "commands.h"
 #include "load.h"
+#include "output.h"
 #include "progress.h"
 #include "replan/study.h"
 
@@ -100,10 +101,13 @@ int cmdBench(int argc, char** argv) {
     });
     progress.finish();
 
+    std::ostringstream tables;
     if (format == "md")
-      writeMarkdown(std::cout, config, runs);
+      writeMarkdown(tables, config, runs);
     else
-      writeTsv(std::cout, config, runs);
+      writeTsv(tables, config, runs);
+    printText(tables.str());
+    flushOutput();  // the tables are out before the plot is drawn
     if (args.has("plot")) {
       writeBenchPlot(args.str("plot"), plotSize, config, runs);
       std::cerr << "bench: plot written to " << args.str("plot") << "\n";

@@ -4,6 +4,7 @@
 #include "args.h"
 #include "commands.h"
 #include "load.h"
+#include "output.h"
 #include "replan/map_io.h"
 #include "replan/navigator.h"
 
@@ -30,7 +31,7 @@ int cmdNavigate(int argc, char** argv) {
       "reached from where the agent is, given what it knows), no (gave up after the move bound).\n"
       "cost: trajectory length in the true world (%.6f); expanded: all expansions over all searches;\n"
       "searches: the first search plus every replan/repair; millis: wall time inside the planner.\n"
-      "Exit code: 0 when the run finished (whatever reached says), 2 bad arguments, map, or start/goal.");
+      "The exit code is 0 whenever the run finished, whatever reached says; a bad start or goal is exit 2.");
   return runCommand(args, argc, argv, [&] {
     const PlannerInfo& info = plannerById(args.str("planner"));
     const Connectivity connectivity = connectivityOf(args);
@@ -46,8 +47,8 @@ int cmdNavigate(int argc, char** argv) {
     Navigator navigator(world, start, goal, *planner, search, options);  // invalid_argument: exit 2
     const NavigationResult r = navigator.run();
     const char* reached = r.reached ? "yes" : r.unreachable ? "unreachable" : "no";
-    std::printf("planner\treached\tmoves\tcost\texpanded\tsearches\tmillis\n");
-    std::printf("%s\t%s\t%llu\t%.6f\t%llu\t%llu\t%.3f\n", info.id.c_str(), reached,
+    print("planner\treached\tmoves\tcost\texpanded\tsearches\tmillis\n");
+    print("%s\t%s\t%llu\t%.6f\t%llu\t%llu\t%.3f\n", info.id.c_str(), reached,
                 static_cast<unsigned long long>(r.moves), r.cost, static_cast<unsigned long long>(r.expanded),
                 static_cast<unsigned long long>(r.searches), r.planningMillis);
     return 0;

@@ -3,6 +3,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "output.h"
 #include "replan/registry.h"
 
 namespace replan::cli {
@@ -27,13 +28,13 @@ int cmdPlanners(int argc, char** argv) {
                     "as id=default [min..max]");
   return runCommand(args, argc, argv, [&] {
     const bool full = args.isSet("long");
-    if (full) std::printf("id\tname\tkind\toptimal\tparams\n");
+    if (full) print("id\tname\tkind\toptimal\tparams\n");
     for (const PlannerInfo& p : plannerRegistry()) {
       if (!full) {
-        std::printf("%s\n", p.id.c_str());
+        print("%s\n", p.id.c_str());
         continue;
       }
-      std::printf("%s\t%s\t%s\t%s\t%s\n", p.id.c_str(), p.name.c_str(),
+      print("%s\t%s\t%s\t%s\t%s\n", p.id.c_str(), p.name.c_str(),
                   p.kind == PlannerKind::Static ? "static" : "dynamic", p.optimal ? "yes" : "no",
                   paramsText(p).c_str());
     }

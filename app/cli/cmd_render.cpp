@@ -20,6 +20,7 @@
 #include "load.h"
 #include "nav_pane.h"
 #include "offscreen.h"
+#include "output.h"
 #include "png.h"
 #include "replan/map_io.h"
 #include "replan/render/draw.h"
@@ -196,8 +197,8 @@ int run(const Args& args) {
                 frames ? cpuMs / static_cast<double>(frames) : 0.0);
   std::cerr << rate << std::flush;
   // Last, on stdout: where the frames are.
-  std::cout << "wrote " << frames << " frames to " << outDir.string() << " (" << frameName(0) << " .. "
-            << frameName(frames - 1) << ")" << std::endl;
+  print("wrote %llu frames to %s (%s .. %s)\n", static_cast<unsigned long long>(frames), outDir.c_str(),
+        frameName(0).c_str(), frameName(frames - 1).c_str());
   return 0;
 }
 
@@ -222,7 +223,7 @@ int cmdRender(int argc, char** argv) {
   addSearchOptions(args);
   args.note("Without --map, `replan-cli render --out frames` exports the demo: D* Lite walking into two walls it "
             "could not see and repairing its plan.\nPrints the number of frames and their folder on stdout; per "
-            "planner outcome and frames/s on stderr. Exit 0 on success, 2 on bad input.");
+            "planner outcome and frames/s on stderr.");
   return runCommand(args, argc, argv, [&] { return run(args); });
 }
 

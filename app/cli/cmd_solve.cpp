@@ -6,6 +6,7 @@
 #include "args.h"
 #include "commands.h"
 #include "load.h"
+#include "output.h"
 #include "replan/heuristic.h"
 #include "replan/map_io.h"
 #include "replan/registry.h"
@@ -24,8 +25,7 @@ int cmdSolve(int argc, char** argv) {
       "  id  planner  expanded  generated  cost  micros\n"
       "and one row per query in file order: id counts from 0, cost is the found path's length (%.6f) or 'inf'\n"
       "when the planner found none (no path, or a lookahead-limited search that stopped early), micros is\n"
-      "the wall time of that one search (reset + run). Dynamic planners do one static search each.\n"
-      "Exit code: 0 success, 2 bad arguments or a bad map/scen file (file:line: reason on stderr).");
+      "the wall time of that one search (reset + run). Dynamic planners do one static search each.");
   return runCommand(args, argc, argv, [&] {
     const PlannerInfo& info = plannerById(args.str("planner"));
     const Connectivity connectivity = connectivityOf(args);
@@ -37,7 +37,7 @@ int cmdSolve(int argc, char** argv) {
                 << " overestimates on this grid; costs may be longer than optimal\n";
 
     std::unique_ptr<Planner> planner = info.make();
-    std::printf("id\tplanner\texpanded\tgenerated\tcost\tmicros\n");
+    print("id\tplanner\texpanded\tgenerated\tcost\tmicros\n");
     for (size_t i = 0; i < entries.size(); ++i) {
       const Problem problem{&grid, entries[i].start, entries[i].goal, options};
       const auto t0 = std::chrono::steady_clock::now();
@@ -47,7 +47,7 @@ int cmdSolve(int argc, char** argv) {
       const long long micros = std::chrono::duration_cast<std::chrono::microseconds>(t1 - t0).count();
       char cost[64] = "inf";
       if (status == Status::Found) std::snprintf(cost, sizeof cost, "%.6f", planner->pathCost());
-      std::printf("%zu\t%s\t%llu\t%llu\t%s\t%lld\n", i, info.id.c_str(),
+      print("%zu\t%s\t%llu\t%llu\t%s\t%lld\n", i, info.id.c_str(),
                   static_cast<unsigned long long>(planner->stats().expanded),
                   static_cast<unsigned long long>(planner->stats().generated), cost, micros);
     }

@@ -50,18 +50,40 @@ inline fs::path scratch() {
   return dir.path;
 }
 
+inline std::string cliCommand(const std::vector<std::string>& args) {
+  std::string cmd = shellQuote(REPLAN_CLI);
+  for (const std::string& a : args) cmd += " " + shellQuote(a);
+  return cmd;
+}
+
+inline int exitCodeOf(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+
 // Runs replan-cli with `args` (in `cwd` if given), stdin from /dev/null.
 inline Run cli(const std::vector<std::string>& args, const fs::path& cwd = {}) {
   const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
   std::string cmd = cwd.empty() ? "" : "cd " + shellQuote(cwd.string()) + " && ";
-  cmd += shellQuote(REPLAN_CLI);
-  for (const std::string& a : args) cmd += " " + shellQuote(a);
+  cmd += cliCommand(args);
   cmd += " >" + shellQuote(out.string()) + " 2>" + shellQuote(err.string()) + " </dev/null";
   const int status = std::system(cmd.c_str());
   Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.code = exitCodeOf(status);
   r.out = slurp(out);
   r.err = slurp(err);
+  return r;
+}
+
+// Runs replan-cli with its stdout sent to `stdoutTo` (a shell redirection or
+// pipe such as ">/dev/full" or "| head -c 1"); out is empty, code is
+// replan-cli's own exit code (not the pipe reader's).
+inline Run cliStdoutTo(const std::vector<std::string>& args, const std::string& stdoutTo) {
+  const fs::path err = scratch() / "stderr", code = scratch() / "code";
+  const std::string cmd = "{ " + cliCommand(args) + " 2>" + shellQuote(err.string()) + " </dev/null; echo $? >" +
+                          shellQuote(code.string()) + "; } " + stdoutTo;
+  std::system(cmd.c_str());
+  Run r;
+  r.err = slurp(err);
+  const std::string c = slurp(code);
+  r.code = c.empty() ? -1 : std::stoi(c);
   return r;
 }
 

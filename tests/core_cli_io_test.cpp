@@ -1,0 +1,94 @@
+// replan-cli's reliability on the real binary: output that cannot be written
+// (full disk, closed pipe) is a message and exit 1, never a silent success.
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "run_cli.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using namespace cli_test;
+
+const std::string kAssets = REPLAN_ASSETS_DIR;
+const std::string kDenMap = kAssets + "/maps/den520d.map";
+const std::string kDenScen = kAssets + "/maps/den520d.map.scen";
+
+fs::path writeScratch(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+// A 3x3 open map and a scenario of `rows` queries on it (about 30 bytes of
+// solve output each).
+fs::path openMap() { return writeScratch("open3.map", "type octile\nheight 3\nwidth 3\nmap\n...\n...\n...\n"); }
+fs::path manyQueries(int rows) {
+  std::string text = "version 1\n";
+  for (int i = 0; i < rows; ++i) text += "0\topen3.map\t3\t3\t0\t0\t2\t2\t2.82842712\n";
+  return writeScratch("many.scen", text);
+}
+
+// Every command that prints a table, with valid arguments.
+std::vector<std::vector<std::string>> tableCommands() {
+  return {
+      {"planners"},
+      {"planners", "--long"},
+      {"solve", "--map", kDenMap, "--scen", kDenScen, "--planner", "astar"},
+      {"navigate", "--map", openMap().string(), "--start", "0,0", "--goal", "2,2", "--planner", "dstar-lite"},
+      {"bench", "--sizes", "10", "--seeds", "1", "--planners", "astar,dstar-lite"},
+      {"bench", "--sizes", "10", "--seeds", "1", "--planners", "astar", "--format", "tsv"},
+      {"solve", "--help"},
+      {"--help"},
+  };
+}
+
+}  // namespace
+
+TEST_CASE("cli io: every table on a full disk (/dev/full) is exit 1 naming standard output and the reason") {
+  for (const auto& args : tableCommands()) {
+    const Run ok = cli(args);
+    INFO(args.front() << " " << (args.size() > 1 ? args[1] : "") << "\nstderr: " << ok.err);
+    REQUIRE(ok.code == 0);
+    REQUIRE_FALSE(ok.out.empty());
+    const Run full = cliStdoutTo(args, ">/dev/full");
+    INFO("to /dev/full: " << full.err);
+    CHECK(full.code == 1);
+    CHECK_THAT(full.err, Catch::Contains("writing standard output: No space left on device"));
+    CHECK_THAT(full.err, !Catch::Contains("internal error"));
+  }
+}
+
+TEST_CASE("cli io: a reader that closes the pipe early makes solve stop with exit 1 (EPIPE), not a silent death") {
+  // 20,000 rows (~600 kB) cannot fit in a pipe buffer, so a write is pending
+  // when `head` exits, whatever the scheduling.
+  const fs::path scen = manyQueries(20000);
+  const std::vector<std::string> args = {"solve", "--map", openMap().string(), "--scen", scen.string(), "--planner",
+                                         "astar"};
+  const Run r = cliStdoutTo(args, "| head -c 100 >/dev/null");
+  INFO(r.err);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.err, Catch::Contains("replan-cli solve: writing standard output: Broken pipe"));
+  // And read to the end, the same command succeeds with every row.
+  const Run all = cli(args);
+  CHECK(all.code == 0);
+  CHECK(std::count(all.out.begin(), all.out.end(), '\n') == 20001);
+}
+
+TEST_CASE("cli io: every subcommand's --help documents exit codes 0, 1 and 2") {
+  for (const char* cmd : {"planners", "solve", "navigate", "bench", "render"}) {
+    const Run r = cli({cmd, "--help"});
+    INFO(cmd);
+    REQUIRE(r.code == 0);
+    CHECK_THAT(r.out, Catch::Contains("Exit codes: 0 success; 1 an output could not be written"));
+    CHECK_THAT(r.out, Catch::Contains("2 bad input"));
+  }
+  CHECK_THAT(cli({"--help"}).out, Catch::Contains("Exit codes: 0 success; 1"));
+}
