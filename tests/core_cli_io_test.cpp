@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -91,4 +94,44 @@ TEST_CASE("cli io: every subcommand's --help documents exit codes 0, 1 and 2") {
     CHECK_THAT(r.out, Catch::Contains("2 bad input"));
   }
   CHECK_THAT(cli({"--help"}).out, Catch::Contains("Exit codes: 0 success; 1"));
+}
+
+TEST_CASE("cli io: a directory, FIFO or unreadable file as --map/--scen is exit 2 with its name, without blocking") {
+  const fs::path dir = scratch() / "a_dir";
+  fs::create_directories(dir);
+  const fs::path fifo = scratch() / "a_fifo";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const std::string map = openMap().string(), scen = manyQueries(1).string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {{"solve", "--map", dir.string(), "--scen", scen, "--planner", "astar"}, dir.string() + ": is a directory"},
+      {{"solve", "--map", map, "--scen", dir.string(), "--planner", "astar"}, dir.string() + ": is a directory"},
+      {{"solve", "--map", fifo.string(), "--scen", scen, "--planner", "astar"},
+       fifo.string() + ": is not a regular file (a FIFO)"},
+      {{"solve", "--map", map, "--scen", fifo.string(), "--planner", "astar"},
+       fifo.string() + ": is not a regular file (a FIFO)"},
+      {{"solve", "--map", "/proc/self/mem", "--scen", scen, "--planner", "astar"},
+       "/proc/self/mem: cannot read: Input/output error"},
+      {{"navigate", "--map", fifo.string(), "--start", "0,0", "--goal", "1,1", "--planner", "astar"},
+       fifo.string() + ": is not a regular file (a FIFO)"},
+      {{"navigate", "--map", "/dev/tty", "--start", "0,0", "--goal", "1,1", "--planner", "astar"},
+       "/dev/tty: is not a regular file (a character device)"},
+  };
+  for (const Case& c : cases) {
+    // `timeout` ends a replan-cli that blocks on the FIFO (exit 124), so the test cannot hang.
+    std::vector<std::string> args = {"30", REPLAN_CLI};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const fs::path err = scratch() / "stderr";
+    std::string cmd = "timeout";
+    for (const std::string& a : args) cmd += " " + shellQuote(a);
+    cmd += " >/dev/null 2>" + shellQuote(err.string()) + " </dev/null";
+    const int code = exitCodeOf(std::system(cmd.c_str()));
+    const std::string stderrText = slurp(err);
+    INFO(c.args[0] << " " << c.args[2] << " " << c.args[4] << "\nstderr: " << stderrText);
+    CHECK(code == 2);
+    CHECK(stderrText == c.expect + "\n");
+  }
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -126,10 +127,17 @@ TEST_CASE("readers refuse binary input at its first byte", "[limits]") {
           "ctl.changes:2: binary data (byte 0x01 at column 8); not a text file");
   }
   // Regression: /dev/zero as --changes made std::getline read until memory ran out.
-  CHECK(errorOf([] { loadWorldChanges("/dev/zero"); }) ==
-        "/dev/zero:1: binary data (byte 0x00 at column 1); not a text file");
-  CHECK_THAT(errorOf([] { loadMap("/dev/zero"); }), Catch::StartsWith("/dev/zero:1: binary data (byte 0x00"));
-  CHECK_THAT(errorOf([] { loadScenario("/dev/zero"); }), Catch::StartsWith("/dev/zero:1: binary data (byte 0x00"));
+  // Devices are now refused before they are opened; a file of zeros stops at byte 1.
+  CHECK(errorOf([] { loadWorldChanges("/dev/zero"); }) == "/dev/zero: is not a regular file (a character device)");
+  CHECK(errorOf([] { loadMap("/dev/zero"); }) == "/dev/zero: is not a regular file (a character device)");
+  CHECK(errorOf([] { loadScenario("/dev/zero"); }) == "/dev/zero: is not a regular file (a character device)");
+  const std::string zeroFile = "core_regressions_test.zeros.tmp";
+  std::ofstream(zeroFile, std::ios::binary) << zeros;
+  CHECK(errorOf([&] { loadWorldChanges(zeroFile); }) ==
+        zeroFile + ":1: binary data (byte 0x00 at column 1); not a text file");
+  CHECK_THAT(errorOf([&] { loadMap(zeroFile); }), Catch::StartsWith(zeroFile + ":1: binary data (byte 0x00"));
+  CHECK_THAT(errorOf([&] { loadScenario(zeroFile); }), Catch::StartsWith(zeroFile + ":1: binary data (byte 0x00"));
+  std::remove(zeroFile.c_str());
   // Bytes >= 0x80 are text (UTF-8) in a comment of a change script.
   std::istringstream utf8("# \xC3\x84nderung\nat 0 free 1,1\n");
   CHECK(readWorldChanges(utf8, "utf8.changes").size() == 1);
@@ -167,7 +175,7 @@ TEST_CASE("replan-cli refuses endless or binary files with exit code 2", "[limit
   const int status = ::pclose(p);
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 2);
-  CHECK_THAT(out, Catch::Contains("/dev/zero:1: binary data (byte 0x00 at column 1); not a text file"));
+  CHECK_THAT(out, Catch::Contains("/dev/zero: is not a regular file (a character device)"));
 }
 #endif
 

@@ -138,7 +138,7 @@ TEST_CASE("world changes: long junk is quoted shortened in messages") {
 
 TEST_CASE("world changes: loading a missing file names the file") {
   const std::string path = "/nonexistent-dir/none.changes";
-  CHECK_THROWS_WITH(loadWorldChanges(path), Catch::StartsWith(path + ": cannot open"));
+  CHECK_THROWS_WITH(loadWorldChanges(path), path + ": No such file or directory");
 }
 
 TEST_CASE("world changes: loading a file from disk") {

@@ -17,6 +17,8 @@
 #include <string_view>
 #include <system_error>
 
+#include "input_file.h"
+
 namespace replan {
 
 namespace {
@@ -163,14 +165,6 @@ void expectHeaderKey(LineReader& r, const std::vector<std::string_view>& keys, s
 
 std::string errnoText(const std::string& path, int err) { return path + ": " + std::strerror(err); }
 
-std::ifstream openForReading(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw MapError(path, 0, "is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MapError(path, 0, std::strerror(errno));
-  return in;
-}
-
 // Shortest text that reads back as exactly `v`; %.8f (the MovingAI style) when that is exact.
 std::string formatOptimal(double v) {
   char buf[64];
@@ -236,8 +230,7 @@ Grid readMap(std::istream& in, const std::string& name, Connectivity connectivit
 }
 
 Grid loadMap(const std::string& path, Connectivity connectivity) {
-  std::ifstream in = openForReading(path);
-  return readMap(in, path, connectivity);
+  return detail::readInputFile(path, [&](std::istream& in) { return readMap(in, path, connectivity); });
 }
 
 void writeMap(std::ostream& out, const Grid& grid) {
@@ -335,8 +328,7 @@ std::vector<ScenarioEntry> readScenario(std::istream& in, const std::string& nam
 }
 
 std::vector<ScenarioEntry> loadScenario(const std::string& path, const Grid* grid) {
-  std::ifstream in = openForReading(path);
-  return readScenario(in, path, grid);
+  return detail::readInputFile(path, [&](std::istream& in) { return readScenario(in, path, grid); });
 }
 
 void writeScenario(std::ostream& out, const std::vector<ScenarioEntry>& entries) {

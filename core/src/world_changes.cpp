@@ -10,6 +10,7 @@
 #include <string_view>
 #include <utility>
 
+#include "input_file.h"
 #include "replan/navigator.h"
 
 namespace replan {
@@ -142,9 +143,7 @@ std::vector<WorldChange> readWorldChanges(std::istream& in, const std::string& n
 }
 
 std::vector<WorldChange> loadWorldChanges(const std::string& path, const Grid* grid) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MapError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  return readWorldChanges(in, path, grid);
+  return detail::readInputFile(path, [&](std::istream& in) { return readWorldChanges(in, path, grid); });
 }
 
 void writeWorldChanges(std::ostream& out, const std::vector<WorldChange>& changes) {
