@@ -135,3 +135,61 @@ TEST_CASE("cli io: a directory, FIFO or unreadable file as --map/--scen is exit 
     CHECK(stderrText == c.expect + "\n");
   }
 }
+
+TEST_CASE("cli io: numeric options are parsed strictly (no '+', blanks, empty items, overflow, nan)") {
+  const std::string map = openMap().string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const std::vector<std::string> nav = {"navigate", "--map", map, "--goal", "2,2", "--planner", "astar"};
+  auto navWith = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = nav;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const std::vector<Case> cases = {
+      {{"bench", "--sizes", "10,,20"}, "--sizes: item 2 of '10,,20' is empty"},
+      {{"bench", "--sizes", "10,"}, "--sizes: item 2 of '10,' is empty"},
+      {{"bench", "--sizes", ",10"}, "--sizes: item 1 of ',10' is empty"},
+      {{"bench", "--sizes", " 10"}, "--sizes: expected a whole number, got ' 10'"},
+      {{"bench", "--sizes", "+10"}, "--sizes: expected a whole number, got '+10'"},
+      {{"bench", "--sizes", "10,4294967306"}, "--sizes: must be between 2 and 8192, got 4294967306"},
+      {{"bench", "--sizes", "99999999999999999999"}, "--sizes: '99999999999999999999' is out of range"},
+      {{"bench", "--planners", "astar,,lpa"}, "--planners: item 2 of 'astar,,lpa' is empty"},
+      {{"bench", "--density", "nan"}, "--density: must be a finite number, got 'nan'"},
+      {{"bench", "--density", "inf"}, "--density: must be a finite number, got 'inf'"},
+      {{"bench", "--density", "1e999"}, "--density: '1e999' is out of range"},
+      {{"bench", "--density", "+0.2"}, "--density: expected a number, got '+0.2'"},
+      {{"bench", "--density", " 0.2"}, "--density: expected a number, got ' 0.2'"},
+      {{"bench", "--seeds", "18446744073709551617"}, "--seeds: '18446744073709551617' is out of range"},
+      {{"bench", "--connectivity", "5"}, "--connectivity: must be one of 4, 8, got '5'"},
+      {{"bench", "--plot", "p.png", "--plot-size", "4294967596x300"},
+       "--plot-size: width must be between 300 and 8192, got 4294967596"},
+      {{"bench", "--plot", "p.png", "--plot-size", "+800x600"}, "--plot-size: expected WxH"},
+      {navWith({"--start", "+0,0"}), "--start: expected X,Y"},
+      {navWith({"--start", "0, 0"}), "--start: expected X,Y"},
+      {navWith({"--start", "4294967296,0"}), "--start: expected X,Y"},
+      {navWith({"--start", "0,0", "--sensor", "+2"}), "--sensor: expected a whole number, got '+2'"},
+      {navWith({"--start", "0,0", "--sensor", "2 "}), "--sensor: expected a whole number, got '2 '"},
+      {navWith({"--start", "0,0", "--max-moves", "0x10"}), "--max-moves: expected a whole number, got '0x10'"},
+  };
+  for (const Case& c : cases) {
+    const Run r = cli(c.args);
+    std::string joined;
+    for (const auto& a : c.args) joined += a + " ";
+    INFO(joined << "-> " << r.err);
+    CHECK(r.code == 2);
+    CHECK(r.out.empty());
+    CHECK_THAT(r.err, Catch::Contains(c.expect));
+  }
+}
+
+TEST_CASE("cli io: a map and scenario with a UTF-8 byte order mark are read") {
+  const fs::path map = writeScratch("bom.map", "\xEF\xBB\xBFtype octile\r\nheight 1\r\nwidth 3\r\nmap\r\n...\r\n");
+  const fs::path scen = writeScratch("bom.scen", "\xEF\xBB\xBFversion 1\n0\tbom.map\t3\t1\t0\t0\t2\t0\t2\n");
+  const Run r = cli({"solve", "--map", map.string(), "--scen", scen.string(), "--planner", "astar"});
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("0\tastar\t"));
+}

@@ -106,23 +106,87 @@ std::string Args::str(const std::string& name) const {
   fail(name, "was not given");
 }
 
-long long Args::integer(const std::string& name, long long min, long long max) const {
-  const std::string v = str(name);
+namespace {
+
+enum class Whole { Ok, NotANumber, OutOfRange };
+
+// std::from_chars takes an optional '-' and digits: no '+', no blanks, no
+// base prefix. The whole text must be consumed.
+Whole parseWhole(std::string_view text, long long& out) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  if (ec == std::errc::result_out_of_range) return Whole::OutOfRange;
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return Whole::NotANumber;
+  return Whole::Ok;
+}
+
+// `text` (one item of `value`, or all of it) as a whole number in [min, max].
+long long wholeIn(std::string_view text, long long min, long long max, const std::function<void(std::string)>& fail) {
   long long out = 0;
-  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
-  if (ec == std::errc::result_out_of_range) fail(name, "'" + v + "' is out of range");
-  if (ec != std::errc() || end != v.data() + v.size()) fail(name, "expected a whole number, got '" + v + "'");
+  const std::string quoted = "'" + std::string(text) + "'";
+  switch (parseWhole(text, out)) {
+    case Whole::OutOfRange: fail(quoted + " is out of range (must be between " + std::to_string(min) + " and " +
+                                 std::to_string(max) + ")");
+      break;
+    case Whole::NotANumber: fail("expected a whole number, got " + quoted); break;
+    case Whole::Ok: break;
+  }
   if (out < min || out > max)
-    fail(name, "must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " + v);
+    fail("must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " + std::string(text));
   return out;
+}
+
+}  // namespace
+
+long long Args::integer(const std::string& name, long long min, long long max) const {
+  return wholeIn(str(name), min, max, [&](const std::string& m) { fail(name, m); });
+}
+
+std::vector<std::string> Args::list(const std::string& name) const {
+  const std::string v = str(name);
+  std::vector<std::string> out;
+  for (size_t at = 0;;) {
+    const size_t comma = v.find(',', at);
+    out.push_back(v.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (out.back().empty())
+      fail(name, "item " + std::to_string(out.size()) + " of '" + v + "' is empty (give items separated by single commas)");
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return out;
+}
+
+std::vector<long long> Args::integerList(const std::string& name, long long min, long long max) const {
+  std::vector<long long> out;
+  for (const std::string& item : list(name))
+    out.push_back(wholeIn(item, min, max, [&](const std::string& m) { fail(name, m); }));
+  return out;
+}
+
+Args::Dimensions Args::dimensions(const std::string& name, int minWidth, int minHeight, int max) const {
+  const std::string v = str(name);
+  const size_t x = v.find_first_of("xX");
+  auto malformed = [&] { fail(name, "expected WxH (two whole numbers, e.g. 800x600), got '" + v + "'"); };
+  if (x == std::string::npos) malformed();
+  long long w = 0, h = 0;
+  if (parseWhole(std::string_view(v).substr(0, x), w) == Whole::NotANumber ||
+      parseWhole(std::string_view(v).substr(x + 1), h) == Whole::NotANumber)
+    malformed();
+  auto side = [&](std::string_view text, const char* what, int min) {
+    return static_cast<int>(wholeIn(text, min, max, [&](const std::string& m) { fail(name, std::string(what) + " " + m); }));
+  };
+  return {side(std::string_view(v).substr(0, x), "width", minWidth), side(std::string_view(v).substr(x + 1), "height", minHeight)};
 }
 
 double Args::number(const std::string& name, double min, double max) const {
   const std::string v = str(name);
   double out = 0;
+  // from_chars: optional '-', no '+' or blanks; it reads "nan" and "inf",
+  // which are refused here like an overflowing "1e999".
   const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
-  if (ec != std::errc() || end != v.data() + v.size() || !std::isfinite(out))
-    fail(name, "expected a number, got '" + v + "'");
+  if (ec == std::errc::result_out_of_range && end == v.data() + v.size())
+    fail(name, "'" + v + "' is out of range");
+  if (ec != std::errc() || end != v.data() + v.size()) fail(name, "expected a number, got '" + v + "'");
+  if (!std::isfinite(out)) fail(name, "must be a finite number, got '" + v + "'");
   if (out < min || out > max) {
     std::ostringstream s;
     s << "must be between " << min << " and " << max << ", got " << v;

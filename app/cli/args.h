@@ -60,7 +60,8 @@ class Args {
   bool has(const std::string& name) const;
   // The raw value (the default if not given). ArgError if absent without default.
   std::string str(const std::string& name) const;
-  // Whole number in [min, max].
+  // Whole number in [min, max]: optional '-' and digits only, no '+', blanks
+  // or other characters, nothing that overflows.
   long long integer(const std::string& name, long long min, long long max) const;
   // Finite number in [min, max].
   double number(const std::string& name, double min, double max) const;
@@ -68,6 +69,15 @@ class Args {
   std::string choice(const std::string& name, const std::vector<std::string>& choices) const;
   // "X,Y" with two whole numbers, e.g. --start 3,4.
   Point point(const std::string& name) const;
+  // The items of "a,b,c"; an empty item (",a", "a,,b", "a,") is an ArgError.
+  std::vector<std::string> list(const std::string& name) const;
+  // "N,N,..." with every item a whole number in [min, max].
+  std::vector<long long> integerList(const std::string& name, long long min, long long max) const;
+  // "WxH" (or "WXH"), two whole numbers: W in [minWidth, max], H in [minHeight, max].
+  struct Dimensions {
+    int width, height;
+  };
+  Dimensions dimensions(const std::string& name, int minWidth, int minHeight, int max) const;
   // Was the switch given?
   bool isSet(const std::string& name) const;
 

@@ -127,12 +127,9 @@ void drawPanel(ImDrawList* dl, ImFont* font, float fontPx, ImVec2 p0, ImVec2 p1,
 
 }  // namespace
 
-PlotSize parsePlotSize(const std::string& text) {
-  int w = 0, h = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 300 || h < 200 || w > 8192 || h > 8192)
-    throw ArgError("--plot-size: '" + text + "' is not WxH with 300 <= W, 200 <= H, both <= 8192");
-  return {w, h};
+PlotSize parsePlotSize(const Args& args) {
+  const Args::Dimensions d = args.dimensions("plot-size", 300, 200, 8192);
+  return {d.width, d.height};
 }
 
 void writeBenchPlot(const std::string& path, PlotSize size, const StudyConfig& config,

@@ -13,7 +13,8 @@ struct PlotSize {
   int width = 1200;
   int height = 900;
 };
-PlotSize parsePlotSize(const std::string& text);  // "WxH"; ArgError if malformed
+class Args;
+PlotSize parsePlotSize(const Args& args);  // --plot-size WxH; ArgError if malformed or out of range
 
 // Throws std::runtime_error if the image cannot be written.
 void writeBenchPlot(const std::string& path, PlotSize size, const StudyConfig& config,

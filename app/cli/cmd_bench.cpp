@@ -14,36 +14,6 @@
 
 namespace replan::cli {
 
-namespace {
-
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-std::vector<int> parseSizes(const std::string& s) {
-  std::vector<int> sizes;
-  for (const std::string& item : splitList(s)) {
-    size_t used = 0;
-    int v = 0;
-    try {
-      v = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || v < 2 || v > Grid::kMaxSide)
-      throw ArgError("--sizes: '" + item + "' is not a grid side in [2, " + std::to_string(Grid::kMaxSide) + "]");
-    sizes.push_back(v);
-  }
-  if (sizes.empty()) throw ArgError("--sizes: give at least one size, e.g. 10,20,50,100");
-  return sizes;
-}
-
-}  // namespace
-
 int cmdBench(int argc, char** argv) {
   Args args("bench",
             "Reproduces the evaluation of \"Dynamic Path Planning\": every planner navigates the same seeded\n"
@@ -70,25 +40,23 @@ int cmdBench(int argc, char** argv) {
             "Example: replan-cli bench --sizes 128,256,512,1024 --seeds 5 --plot big.png");
   return runCommand(args, argc, argv, [&] {
     StudyConfig config;
-    config.sizes = parseSizes(args.str("sizes"));
+    config.sizes.clear();
+    for (long long side : args.integerList("sizes", 2, Grid::kMaxSide)) config.sizes.push_back(static_cast<int>(side));
     config.density = args.number("density", 0.0, 0.9);
     config.seeds = static_cast<int>(args.integer("seeds", 1, 100000));
     config.baseSeed = static_cast<uint64_t>(args.integer("base-seed", 0, 1LL << 62));
-    config.connectivity = args.integer("connectivity", 4, 8) == 4 ? Connectivity::Four : Connectivity::Eight;
-    if (args.integer("connectivity", 4, 8) != 4 && args.integer("connectivity", 4, 8) != 8)
-      throw ArgError("--connectivity: must be 4 or 8");
+    config.connectivity = connectivityOf(args);
     config.sensorRadius = static_cast<int>(args.integer("sensor", 1, 64));
     config.knownWorld = args.isSet("known");
     config.replan = args.choice("replan", {"invalidated", "every-change"}) == "invalidated"
                         ? NavigatorOptions::Replan::WhenInvalidated
                         : NavigatorOptions::Replan::EveryChange;
     config.search = studySearchOptionsOf(args);
-    config.planners = splitList(args.str("planners"));
-    if (config.planners.empty()) throw ArgError("--planners: give at least one planner id");
+    config.planners = args.list("planners");
     for (const std::string& id : config.planners) plannerById(id);  // ArgError listing valid ids
     const std::string format = args.choice("format", {"md", "tsv"});
     PlotSize plotSize{};
-    if (args.has("plot")) plotSize = parsePlotSize(args.str("plot-size"));
+    if (args.has("plot")) plotSize = parsePlotSize(args);
 
     Progress progress("bench");
     const size_t totalRuns = config.sizes.size() * static_cast<size_t>(config.seeds) * config.planners.size();

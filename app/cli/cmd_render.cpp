@@ -31,26 +31,6 @@ namespace fs = std::filesystem;
 namespace replan::cli {
 namespace {
 
-void sizeOf(const Args& args, int& w, int& h) {
-  const std::string s = args.str("size");
-  char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw ArgError("--size: expected WxH, e.g. 800x800, got '" + s + "'");
-  if (w < 64 || h < 64 || w > 8192 || h > 8192) throw ArgError("--size: each side must be 64..8192 pixels");
-}
-
-std::vector<std::string> splitIds(const std::string& s) {
-  std::vector<std::string> out;
-  size_t at = 0;
-  for (;;) {
-    const size_t comma = s.find(',', at);
-    out.push_back(s.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-    if (comma == std::string::npos) break;
-    at = comma + 1;
-  }
-  return out;
-}
-
 // Creates the directory, checks that a file can be written there, and removes
 // frames of an earlier export (frame_NNNNN.png) so the folder holds one run.
 fs::path prepareOutDir(const std::string& dir) {
@@ -99,12 +79,12 @@ int run(const Args& args) {
     if (world.blocked(p))
       throw ArgError(std::string(name) + ": (" + std::to_string(p.x) + "," + std::to_string(p.y) + ") is blocked");
   }
-  const std::vector<std::string> ids = splitIds(args.str("planner"));
+  const std::vector<std::string> ids = args.list("planner");
   if (ids.size() > 4) throw ArgError("--planner: at most 4 planners side by side");
   std::vector<const PlannerInfo*> infos;
   for (const std::string& id : ids) infos.push_back(&plannerById(id));
-  int width = 0, height = 0;
-  sizeOf(args, width, height);
+  const Args::Dimensions size = args.dimensions("size", 64, 64, 8192);
+  const int width = size.width, height = size.height;
   const uint64_t every = static_cast<uint64_t>(args.integer("every", 1, 1'000'000'000));
   const uint64_t maxFrames = static_cast<uint64_t>(args.integer("max-frames", 1, 10'000'000));
   NavigatorOptions navOptions;
