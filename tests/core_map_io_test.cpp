@@ -184,12 +184,33 @@ TEST_CASE("map: sizes over the grid limit are refused before anything is allocat
              Catch::StartsWith("t.map:5: too few rows: expected 8192, got 0"));
 }
 
-TEST_CASE("map: row of the wrong length") {
-  CHECK(mapError(kHeader + ".@.\nGT\n").what() ==
-        std::string("t.map:6: row 1 has the wrong length: expected 3 cells, got 2"));
-  CHECK(mapError(kHeader + ".@..\nGTW\n").what() ==
-        std::string("t.map:5: row 0 has the wrong length: expected 3 cells, got 4"));
-  CHECK_THAT(mapError(kHeader + ".@.\n\nGTW\n").what(), Catch::StartsWith("t.map:6: row 1 has the wrong length"));
+TEST_CASE("map: row of the wrong length says what it found") {
+  CHECK(mapError(kHeader + ".@.\nGT\n").what() == std::string("t.map:6: row y=1 has 2 cells, expected 3"));
+  CHECK(mapError(kHeader + ".@..\nGTW\n").what() == std::string("t.map:5: row y=0 has 4 cells, expected 3"));
+  CHECK(mapError(kHeader + ".@.\n\nGTW\n").what() == std::string("t.map:6: row y=1 is empty, expected 3 cells"));
+  // Trailing blanks are allowed and ignored; the message says so instead of
+  // miscounting what the user sees.
+  CHECK(mapError(kHeader + ". \nGTW\n").what() ==
+        std::string("t.map:5: row y=0 has 1 cell (and 1 trailing blank, ignored), expected 3"));
+  CHECK(mapError(kHeader + ".@.\nG \t \r\n").what() ==
+        std::string("t.map:6: row y=1 has 1 cell (and 3 trailing blanks, ignored), expected 3"));
+  CHECK(mapError(kHeader + "   \nGTW\n").what() ==
+        std::string("t.map:5: row y=0 is empty (and 3 trailing blanks, ignored), expected 3 cells"));
+  // A blank inside a row is a wrong character, whatever the row's length.
+  CHECK_THAT(mapError(kHeader + ". @.\nGTW\n").what(),
+             Catch::StartsWith("t.map:5: unknown cell character ' ' (space) at column 2"));
+}
+
+TEST_CASE("map: a UTF-8 byte order mark is skipped, a UTF-16 one is named") {
+  CHECK(readMapText("\xEF\xBB\xBF" + kSmall) == readMapText(kSmall));
+  CHECK(mapError("\xFF\xFEt\0y\0").what() ==
+        std::string("t.map:1: UTF-16 text (byte order mark at the start); save the file as UTF-8 or ASCII"));
+  CHECK(mapError("\xFE\xFF\0t").what() ==
+        std::string("t.map:1: UTF-16 text (byte order mark at the start); save the file as UTF-8 or ASCII"));
+  // Only at the very start, and only the whole mark.
+  CHECK_THAT(mapError("\xEF\xBBtype octile\n").what(), Catch::StartsWith("t.map:1: binary data (byte 0xEF at column 1)"));
+  CHECK_THAT(mapError(kHeader + "\xEF\xBB\xBF.@.\nGTW\n").what(), Catch::StartsWith("t.map:5: binary data (byte 0xEF"));
+  CHECK_THAT(mapError("\xEF\xBB\xBF\xEF\xBB\xBF" + kSmall).what(), Catch::StartsWith("t.map:1: binary data (byte 0xEF"));
 }
 
 TEST_CASE("map: unknown cell character names the character and the column") {
@@ -316,6 +337,44 @@ TEST_CASE("scenario: fields that are not numbers") {
   CHECK_THAT(scenError("0 t.map 3 2 0 0 2 0 2.0x\n").what(), Catch::StartsWith("t.scen:1: optimal length must be"));
   CHECK_THAT(scenError("0 t.map 3 2 0 0 2 0 inf\n").what(), Catch::StartsWith("t.scen:1: optimal length must be"));
   CHECK_THAT(scenError("0 t.map 3 2 0 0 2.5 0 2\n").what(), Catch::StartsWith("t.scen:1: goal x must be"));
+}
+
+TEST_CASE("scenario: numbers are strict (no '+', no overflow, no nan or inf)") {
+  for (const char* version : {"nan", "inf", "-inf", "1e999", "-1", "+1", "0x1", "1,0"}) {
+    INFO(version);
+    CHECK(scenError(std::string("version ") + version + "\n" + kScenLine).what() ==
+          "t.scen:1: expected 'version N' with N a non-negative number (e.g. 'version 1'), got 'version " +
+              std::string(version) + "'");
+  }
+  for (const char* optimal : {"nan", "1e999", "+2", "0x2", "2,0"}) {
+    INFO(optimal);
+    CHECK_THAT(scenError(std::string("0 t.map 3 2 0 0 2 0 ") + optimal + "\n").what(),
+               Catch::StartsWith("t.scen:1: optimal length must be a number"));
+  }
+  CHECK(scenError("0 t.map 3 2 0 0 +2 0 2\n").what() ==
+        std::string("t.scen:1: goal x must be a non-negative integer, got '+2'"));
+  CHECK(scenError("0 t.map 3 99999999999999999999 0 0 2 0 2\n").what() ==
+        std::string("t.scen:1: map height '99999999999999999999' exceeds the limit of 8192"));
+  CHECK(scenError("0 t.map 4294967299 2 0 0 2 0 2\n").what() ==
+        std::string("t.scen:1: map width '4294967299' exceeds the limit of 8192"));
+  CHECK(readScenText("version 1e0\n" + kScenLine).size() == 1);
+}
+
+TEST_CASE("scenario: a UTF-8 byte order mark is skipped") {
+  const auto plain = readScenText("version 1\n" + kScenLine);
+  const auto marked = readScenText("\xEF\xBB\xBFversion 1\n" + kScenLine);
+  REQUIRE(marked.size() == 1);
+  CHECK(marked[0].goal == plain[0].goal);
+  CHECK(readScenText("\xEF\xBB\xBF" + kScenLine).size() == 1);
+}
+
+TEST_CASE("map: header numbers are strict") {
+  for (const char* h : {"+2", " 2x", "2.0", "0x2", "-2", "4294967298", "99999999999999999999"}) {
+    INFO(h);
+    const MapError e = mapError(std::string("type octile\nheight ") + h + "\nwidth 3\nmap\n.@.\nGTW\n");
+    CHECK(e.line() == 2);
+    CHECK_THAT(e.reason(), Catch::StartsWith("height") || Catch::StartsWith("expected 'height N'"));
+  }
 }
 
 TEST_CASE("scenario: negative values") {

@@ -136,6 +136,18 @@ TEST_CASE("world changes: long junk is quoted shortened in messages") {
   CHECK(error.size() < 150);
 }
 
+TEST_CASE("world changes: a UTF-8 byte order mark is skipped, a UTF-16 one is named") {
+  const std::vector<WorldChange> plain = parse("at 1 block 2,3\n");
+  CHECK(parse("\xEF\xBB\xBF" "at 1 block 2,3\n") == plain);
+  CHECK(parse("\xEF\xBB\xBF# comment\nat 1 block 2,3\n").size() == 1);
+  CHECK(parse("\xEF\xBB\xBF").empty());
+  CHECK(errorOf("\xFF\xFE" "a\0t\0") == "test.changes:1: UTF-16 text (byte order mark at the start); save the file as UTF-8 or ASCII");
+  CHECK(errorOf("\xFE\xFF\0a") == "test.changes:1: UTF-16 text (byte order mark at the start); save the file as UTF-8 or ASCII");
+  // Only at the start, and only the whole mark: anything else is quoted as found.
+  CHECK_THAT(errorOf("\xEF\xBB" "at 1 block 2,3\n"), Catch::StartsWith("test.changes:1: expected 'at STEP"));
+  CHECK_THAT(errorOf("at 1 block 2,3\n\xEF\xBB\xBF" "at 2 free 2,3\n"), Catch::StartsWith("test.changes:2: expected 'at STEP"));
+}
+
 TEST_CASE("world changes: loading a missing file names the file") {
   const std::string path = "/nonexistent-dir/none.changes";
   CHECK_THROWS_WITH(loadWorldChanges(path), path + ": No such file or directory");

@@ -50,6 +50,8 @@ std::string quote(std::string_view s) {
 // Reads '\n'-terminated lines with bounded length, strips trailing blanks
 // (spaces, tabs, '\r' of CRLF), and rejects bytes that cannot occur in a text
 // file of this format (control characters other than tab/CR, and non-ASCII).
+// A UTF-8 byte order mark at the start (editors on Windows write one) is
+// skipped; a UTF-16 one is named as such.
 class LineReader {
  public:
   LineReader(std::istream& in, const std::string& name) : sb_(in.rdbuf()), name_(name) { line_.reserve(256); }
@@ -57,8 +59,10 @@ class LineReader {
   // Next line into `line_`; false at the end of the input.
   bool next() {
     line_.clear();
+    trailing_ = 0;
     if (!sb_ || atEnd_) return false;
     ++lineNo_;
+    if (lineNo_ == 1) skipByteOrderMark();
     bool any = false;
     for (;;) {
       const int ch = sb_->sbumpc();
@@ -82,22 +86,48 @@ class LineReader {
         throw MapError(name_, lineNo_, "line longer than " + std::to_string(kMaxLineLength) + " characters");
       line_.push_back(c);
     }
-    while (!line_.empty() && isBlank(line_.back())) line_.pop_back();
+    while (!line_.empty() && isBlank(line_.back())) {
+      if (line_.back() != '\r') ++trailing_;
+      line_.pop_back();
+    }
     return true;
   }
 
   const std::string& line() const { return line_; }
+  // Spaces and tabs stripped from the end of the line last returned.
+  int trailingBlanks() const { return trailing_; }
   int lineNo() const { return lineNo_; }  // of the line last returned
   [[noreturn]] void fail(const std::string& reason) const { throw MapError(name_, lineNo_, reason); }
   [[noreturn]] void failAt(int line, const std::string& reason) const { throw MapError(name_, line, reason); }
 
  private:
+  void skipByteOrderMark() {
+    const int first = sb_->sgetc();
+    if (first == 0xEF) {
+      sb_->sbumpc();
+      if (sb_->sbumpc() != 0xBB || sb_->sbumpc() != 0xBF)
+        throw MapError(name_, 1, "binary data (byte 0xEF at column 1); not a text file");
+    } else if (first == 0xFF || first == 0xFE) {
+      sb_->sbumpc();
+      const int second = sb_->sgetc();
+      if ((first == 0xFF && second == 0xFE) || (first == 0xFE && second == 0xFF))
+        throw MapError(name_, 1, "UTF-16 text (byte order mark at the start); save the file as UTF-8 or ASCII");
+      throw MapError(name_, 1, std::string("binary data (byte 0x") + (first == 0xFF ? "FF" : "FE") +
+                                   " at column 1); not a text file");
+    }
+  }
+
   std::streambuf* sb_;
   const std::string& name_;
   std::string line_;
   int lineNo_ = 0;
+  int trailing_ = 0;
   bool atEnd_ = false;
 };
+
+std::string count(size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
 
 // Splits on runs of spaces and tabs.
 std::vector<std::string_view> fields(std::string_view s) {
@@ -208,15 +238,23 @@ Grid readMap(std::istream& in, const std::string& name, Connectivity connectivit
       r.failAt(r.lineNo() + 1, "too few rows: expected " + std::to_string(height) + ", got " + std::to_string(y) +
                                    " (end of file)");
     const std::string& row = r.line();
-    if (row.size() != static_cast<size_t>(width))
-      r.fail("row " + std::to_string(y) + " has the wrong length: expected " + std::to_string(width) + " cells, got " +
-             std::to_string(row.size()));
-    for (int x = 0; x < width; ++x) {
+    // Characters first: in ". @" the blank is what is wrong, not the count.
+    for (size_t x = 0; x < row.size(); ++x) {
       bool blocked = false;
-      if (!cellBlocked(row[static_cast<size_t>(x)], blocked))
-        r.fail("unknown cell character " + describeChar(row[static_cast<size_t>(x)]) + " at column " +
-               std::to_string(x + 1) + " (passable: . G, blocked: @ O T S W)");
-      bits.push_back(blocked ? 1 : 0);
+      if (!cellBlocked(row[x], blocked))
+        r.fail("unknown cell character " + describeChar(row[x]) + " at column " + std::to_string(x + 1) +
+               " (passable: . G, blocked: @ O T S W)");
+      if (x < static_cast<size_t>(width)) bits.push_back(blocked ? 1 : 0);
+    }
+    if (row.size() != static_cast<size_t>(width)) {
+      const std::string ignored =
+          r.trailingBlanks() ? " (and " + count(static_cast<size_t>(r.trailingBlanks()), "trailing blank", "trailing blanks") +
+                                   ", ignored)"
+                             : "";
+      r.fail(row.empty() ? "row y=" + std::to_string(y) + " is empty" + ignored + ", expected " +
+                               count(static_cast<size_t>(width), "cell", "cells")
+                         : "row y=" + std::to_string(y) + " has " + count(row.size(), "cell", "cells") + ignored +
+                               ", expected " + std::to_string(width));
     }
   }
   while (r.next())
@@ -266,10 +304,14 @@ std::vector<ScenarioEntry> readScenario(std::istream& in, const std::string& nam
     const auto f = fields(line);
 
     if (r.lineNo() == 1 && f[0] == "version") {
+      // A finite number: from_chars reads "nan" and "inf", and "1e999" only as out of range.
       double v = 0;
-      const bool ok = f.size() == 2 &&
-                      std::from_chars(f[1].data(), f[1].data() + f[1].size(), v).ptr == f[1].data() + f[1].size();
-      if (!ok) r.fail("expected 'version N' (e.g. 'version 1'), got " + quote(line));
+      bool ok = f.size() == 2;
+      if (ok) {
+        const auto [end, ec] = std::from_chars(f[1].data(), f[1].data() + f[1].size(), v);
+        ok = ec == std::errc() && end == f[1].data() + f[1].size() && std::isfinite(v) && v >= 0;
+      }
+      if (!ok) r.fail("expected 'version N' with N a non-negative number (e.g. 'version 1'), got " + quote(line));
       sawVersion = true;
       continue;
     }

@@ -99,14 +99,32 @@ WorldChange parseLine(std::string_view text, const std::string& name, int line, 
 // (or /dev/zero) is refused instead of being buffered whole.
 constexpr size_t kMaxLineLength = 4096;
 
+// At the start of the file: drops a UTF-8 byte order mark, refuses a UTF-16
+// one. Other bytes it had to read to tell are left in `raw` (text >= 0x80 is
+// allowed in comments).
+void skipByteOrderMark(std::streambuf& sb, std::string& raw, const std::string& name) {
+  auto take = [&](int expected) {
+    if (sb.sgetc() != expected) return false;
+    raw.push_back(static_cast<char>(sb.sbumpc()));
+    return true;
+  };
+  if (take(0xEF)) {
+    if (take(0xBB) && take(0xBF)) raw.clear();
+  } else if ((take(0xFF) && sb.sgetc() == 0xFE) || (take(0xFE) && sb.sgetc() == 0xFF)) {
+    throw MapError(name, 1, "UTF-16 text (byte order mark at the start); save the file as UTF-8 or ASCII");
+  }
+}
+
 // The next '\n'-terminated line into `raw`; false at the end of the input.
 // Refuses NUL and other control bytes (tab, CR, VT, FF are blanks) and lines
-// longer than kMaxLineLength.
+// longer than kMaxLineLength. A UTF-8 byte order mark starting line 1 is
+// dropped; a UTF-16 one is named as such.
 bool readBoundedLine(std::istream& in, std::string& raw, const std::string& name, int line) {
   raw.clear();
   std::streambuf* sb = in.rdbuf();
   if (!sb) return false;
-  for (bool any = false;; any = true) {
+  if (line == 1) skipByteOrderMark(*sb, raw, name);
+  for (bool any = !raw.empty();; any = true) {
     const int ch = sb->sbumpc();
     if (ch == std::char_traits<char>::eof()) return any;
     if (ch == '\n') return true;
