@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <regex>
@@ -17,6 +16,7 @@
 #include "args.h"
 #include "commands.h"
 #include "demo_map.h"
+#include "export_dir.h"
 #include "load.h"
 #include "nav_pane.h"
 #include "offscreen.h"
@@ -31,23 +31,10 @@ namespace fs = std::filesystem;
 namespace replan::cli {
 namespace {
 
-// Creates the directory, checks that a file can be written there, and removes
-// frames of an earlier export (frame_NNNNN.png) so the folder holds one run.
-fs::path prepareOutDir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw ArgError("--out: cannot create " + dir + ": " + ec.message());
-  const fs::path abs = fs::weakly_canonical(fs::absolute(dir));
-  const fs::path probe = abs / ".replan-write-test";
-  {
-    std::ofstream f(probe);
-    if (!f) throw ArgError("--out: cannot write into " + abs.string());
-  }
-  fs::remove(probe, ec);
-  static const std::regex frameName(R"(frame_\d{5,}\.png)");
-  for (const fs::directory_entry& e : fs::directory_iterator(abs, ec))
-    if (e.is_regular_file() && std::regex_match(e.path().filename().string(), frameName)) fs::remove(e.path(), ec);
-  return abs;
+// The files an export folder holds: frame_00000.png, frame_00001.png, ...
+bool isFrameName(const std::string& name) {
+  static const std::regex frame(R"(frame_\d{5,}\.png)");
+  return std::regex_match(name, frame);
 }
 
 // CPU seconds used by the whole process (all threads: drawing, llvmpipe, PNG).
@@ -95,7 +82,12 @@ int run(const Args& args) {
   const bool legend = !args.isSet("no-legend");
   std::vector<WorldChange> changes;
   if (args.has("changes")) changes = loadWorldChanges(args.str("changes"), &world);
-  const fs::path outDir = prepareOutDir(args.str("out"));
+  std::vector<SearchOptions> searches;  // per planner: a parameter one planner lacks is refused here, not mid-export
+  for (const PlannerInfo* info : infos) searches.push_back(searchOptionsOf(args, *info, infos.size() == 1));
+  // Every option is checked: only now is anything created. Frames go to a
+  // staging folder that replaces --out once the export is complete.
+  ExportDir out = ExportDir::prepare("--out", args.str("out"), isFrameName);
+  const fs::path& outDir = out.target();
 
   // --- run ------------------------------------------------------------------------
   // The context outlives the panes: their textures are freed with it current.
@@ -104,10 +96,8 @@ int run(const Args& args) {
   style.fillBackground = false;  // endFrame clears to the theme's background
   std::vector<std::unique_ptr<headless::NavPane>> panes;
   std::vector<render::GridRenderer> renderers(infos.size());
-  for (const PlannerInfo* info : infos)
-    panes.push_back(std::make_unique<headless::NavPane>(*info, world, start, goal,
-                                                        searchOptionsOf(args, *info, infos.size() == 1), navOptions,
-                                                        changes));
+  for (size_t i = 0; i < infos.size(); ++i)
+    panes.push_back(std::make_unique<headless::NavPane>(*infos[i], world, start, goal, searches[i], navOptions, changes));
 
   const unsigned cores = std::thread::hardware_concurrency();
   headless::PngWriter writer(cores > 2 ? 2 : 1, 1);
@@ -124,7 +114,7 @@ int run(const Args& args) {
     const std::vector<uint8_t>& px = gl.endFrame(style.theme.background);
     std::vector<uint8_t> copy = writer.takeBuffer();
     copy.assign(px.begin(), px.end());
-    writer.write((outDir / frameName(frames)).string(), std::move(copy), width, height);
+    writer.write((out.staging() / frameName(frames)).string(), std::move(copy), width, height);
     ++frames;
     for (auto& p : panes) p->clearUpdated();
   };
@@ -134,27 +124,35 @@ int run(const Args& args) {
     return true;
   };
 
-  uint64_t ticks = 0, ticksSinceFrame = 1;
-  if (maxFrames > 1) {  // the initial state, unless the one frame allowed is the final one
-    writeFrame();
-    ticksSinceFrame = 0;
-  }
-  while (!allDone()) {
-    for (auto& p : panes) p->step();
-    ++ticks;
-    ++ticksSinceFrame;
-    if (ticks % every == 0 && frames + 1 < maxFrames && !allDone()) {
+  try {
+    uint64_t ticks = 0, ticksSinceFrame = 1;
+    if (maxFrames > 1) {  // the initial state, unless the one frame allowed is the final one
       writeFrame();
       ticksSinceFrame = 0;
     }
+    while (!allDone()) {
+      for (auto& p : panes) p->step();
+      ++ticks;
+      ++ticksSinceFrame;
+      if (ticks % every == 0 && frames + 1 < maxFrames && !allDone()) {
+        writeFrame();
+        ticksSinceFrame = 0;
+      }
+    }
+    if (ticksSinceFrame > 0) {
+      // The final state: the whole trajectory, without step highlights, so it
+      // is the same picture whatever --every and --max-frames were.
+      for (auto& p : panes) p->clearUpdated();
+      writeFrame();
+    }
+    writer.finish();
+  } catch (const headless::PngFileError& e) {
+    // Stops at the first failed frame; `out` removes the staging folder, so
+    // the previous export stays as it was.
+    throw OutputError("writing " + fs::path(e.path()).filename().string() + ": " + e.reason() + " (export stopped; " +
+                      outDir.string() + (fs::exists(outDir) ? " is unchanged)" : " was not created)"));
   }
-  if (ticksSinceFrame > 0) {
-    // The final state: the whole trajectory, without step highlights, so it
-    // is the same picture whatever --every and --max-frames were.
-    for (auto& p : panes) p->clearUpdated();
-    writeFrame();
-  }
-  writer.finish();
+  out.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpuMs = (processCpuSeconds() - cpu0) * 1000.0;
 
@@ -190,7 +188,8 @@ int cmdRender(int argc, char** argv) {
       .optional("start", "X,Y", "start cell, x = column, y = row (required with --map; demo: 2,8)")
       .optional("goal", "X,Y", "goal cell (required with --map; demo: 21,8)")
       .optional("planner", "ID[,ID...]", "planner id(s); 2 to 4 ids run side by side, stepped together", "dstar-lite")
-      .required("out", "DIR", "folder for frame_00000.png, frame_00001.png, ... (earlier frame_*.png there are removed)")
+      .required("out", "DIR", "folder for frame_00000.png, frame_00001.png, ...; replaced as a whole once the export is "
+                              "complete, so it must be new, empty or hold only an earlier export's frames")
       .optional("size", "WxH", "image size in pixels", "800x800")
       .optional("every", "K", "one frame every K steps (a step = one expansion or one agent move)", "1")
       .optional("max-frames", "N", "at most N frames; the last one is always the final state", "10000")

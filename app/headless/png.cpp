@@ -119,9 +119,15 @@ std::vector<uint8_t> encodePng(const uint8_t* rgba, int width, int height, int l
 void writePng(const std::string& path, const uint8_t* rgba, int width, int height, int level) {
   const std::vector<uint8_t> png = encodePng(rgba, width, height, level);
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  const bool ok = std::fwrite(png.data(), 1, png.size(), f) == png.size();
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  if (!f) throw PngFileError(path, std::strerror(errno));
+  errno = 0;
+  int err = std::fwrite(png.data(), 1, png.size(), f) == png.size() ? 0 : (errno ? errno : EIO);
+  // fclose flushes what stdio still buffers: its failure is a failed write too.
+  if (std::fclose(f) != 0 && err == 0) err = errno ? errno : EIO;
+  if (err) {
+    std::remove(path.c_str());  // no torn or empty file left behind
+    throw PngFileError(path, std::strerror(err));
+  }
 }
 
 std::vector<uint8_t> readPng(const std::string& path, int& width, int& height) {
@@ -147,6 +153,7 @@ PngWriter::PngWriter(int threads, int level, size_t maxQueued) : level_(level), 
 PngWriter::~PngWriter() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    queue_.clear();  // finish() was not called: an abandoned export
     stopping_ = true;
   }
   changed_.notify_all();
@@ -155,7 +162,8 @@ PngWriter::~PngWriter() {
 
 void PngWriter::write(std::string path, std::vector<uint8_t> rgba, int width, int height) {
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < maxQueued_; });
+  changed_.wait(lock, [&] { return error_ || queue_.size() < maxQueued_; });
+  if (error_) std::rethrow_exception(error_);
   queue_.push_back({std::move(path), std::move(rgba), width, height});
   changed_.notify_all();
 }
@@ -171,11 +179,7 @@ std::vector<uint8_t> PngWriter::takeBuffer() {
 void PngWriter::finish() {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return queue_.empty() && busy_ == 0; });
-  if (!error_.empty()) {
-    std::string e;
-    e.swap(error_);
-    throw std::runtime_error(e);
-  }
+  if (error_) std::rethrow_exception(error_);
 }
 
 uint64_t PngWriter::written() const {
@@ -193,17 +197,21 @@ void PngWriter::work() {
     ++busy_;
     changed_.notify_all();
     lock.unlock();
-    std::string err;
+    std::exception_ptr err;
     try {
       writePng(job.path, job.rgba.data(), job.width, job.height, level_);
-    } catch (const std::exception& e) {
-      err = e.what();
+    } catch (...) {
+      err = std::current_exception();
     }
     lock.lock();
     if (pool_.size() < maxQueued_ + 2) pool_.push_back(std::move(job.rgba));  // bounded: a few frames
     --busy_;
-    if (err.empty()) ++written_;
-    else if (error_.empty()) error_ = err;
+    if (!err) {
+      ++written_;
+    } else if (!error_) {
+      error_ = err;
+      queue_.clear();  // the export stops at its first failed frame
+    }
     changed_.notify_all();
   }
 }

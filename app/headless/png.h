@@ -5,7 +5,9 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <exception>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,7 +17,20 @@ namespace replan::headless {
 // RGBA8 pixels, top row first -> PNG file bytes (RGB when every alpha is 255).
 // level: zlib level 0..9.
 std::vector<uint8_t> encodePng(const uint8_t* rgba, int width, int height, int level = 1);
-// Writes the file; throws std::runtime_error with the path on failure.
+// A PNG file could not be written: what() is "PATH: reason".
+class PngFileError : public std::runtime_error {
+ public:
+  PngFileError(std::string path, std::string reason)
+      : std::runtime_error(path + ": " + reason), path_(std::move(path)), reason_(std::move(reason)) {}
+  const std::string& path() const { return path_; }
+  const std::string& reason() const { return reason_; }  // strerror text, e.g. "No space left on device"
+
+ private:
+  std::string path_, reason_;
+};
+
+// Writes the file, checking every write and the close; on failure removes
+// what it wrote and throws PngFileError.
 void writePng(const std::string& path, const uint8_t* rgba, int width, int height, int level = 1);
 // Reads a PNG as RGBA8 (for tests); throws std::runtime_error on failure.
 std::vector<uint8_t> readPng(const std::string& path, int& width, int& height);
@@ -28,12 +43,16 @@ class PngWriter {
   PngWriter(const PngWriter&) = delete;
   PngWriter& operator=(const PngWriter&) = delete;
 
-  // Queues a frame (blocks while the queue is full).
+  // Queues a frame (blocks while the queue is full). Once a frame failed to
+  // write, throws that frame's PngFileError instead (and every call after),
+  // and the frames still queued are dropped: an export stops at its first
+  // failed frame.
   void write(std::string path, std::vector<uint8_t> rgba, int width, int height);
   // A pixel buffer of an already written frame, to fill and pass to write()
   // (saves allocating megabytes per frame); empty if none is free yet.
   std::vector<uint8_t> takeBuffer();
   // Waits for every queued frame; throws the first write error, if any.
+  // Destroying the writer without finish() drops the frames still queued.
   void finish();
   uint64_t written() const;
 
@@ -54,7 +73,7 @@ class PngWriter {
   size_t busy_ = 0;
   bool stopping_ = false;
   uint64_t written_ = 0;
-  std::string error_;
+  std::exception_ptr error_;  // the first failed frame's PngFileError
   std::vector<std::thread> workers_;
 };
 
