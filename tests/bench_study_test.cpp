@@ -2,7 +2,13 @@
 // and the command's tables and plot on the real binary.
 #include <catch2/catch.hpp>
 
+#include <sys/mount.h>
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -140,4 +146,53 @@ TEST_CASE("bench rejects bad arguments with exit code 2") {
   REQUIRE(runCli("bench --format csv").code == 2);
   REQUIRE(runCli("bench --plot-size 10x10 --plot x.png").code == 2);
   REQUIRE(runCli("bench --help").code == 0);
+}
+
+TEST_CASE("bench --plot refuses a path it cannot write before the study runs (exit 2)") {
+  const std::string missing = (cli_test::scratch() / "no_such_folder" / "p.png").string();
+  struct Case {
+    std::string plot;
+    std::string mentions;
+  };
+  for (const Case& c : {Case{"/dev/full", "--plot /dev/full: exists and is not a regular file"},
+                        Case{cli_test::scratch().string(), ": is a directory"},
+                        Case{missing, "cannot create a file in"}}) {
+    const cli_test::Run r = runCli("bench --sizes 10 --seeds 1 --plot " + c.plot);
+    INFO(c.plot << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(c.mentions));
+    CHECK(r.err.find("bench ") == std::string::npos);  // no progress: the study did not start
+    CHECK(r.out.empty());
+  }
+  struct stat st {};
+  REQUIRE(::stat("/dev/full", &st) == 0);
+  CHECK(S_ISCHR(st.st_mode));  // not replaced by a PNG
+}
+
+TEST_CASE("bench --plot on a full disk is exit 1 and keeps the earlier plot") {
+  const std::filesystem::path dir = cli_test::scratch() / "plot_tmpfs";
+  std::filesystem::create_directories(dir);
+  if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=64k") != 0) {
+    WARN("skipped: mount -t tmpfs failed: " << std::strerror(errno));
+    return;
+  }
+  struct Unmount {
+    const std::filesystem::path& dir;
+    ~Unmount() { ::umount(dir.c_str()); }
+  } unmount{dir};
+  const std::string plot = (dir / "study.png").string();
+  const cli_test::Run small = runCli("bench --sizes 10 --seeds 1 --plot " + plot + " --plot-size 300x200");
+  REQUIRE(small.code == 0);
+  const std::string before = cli_test::slurp(plot);
+  REQUIRE(before.size() > 1000);
+  // A big plot of noise-free lines still needs more than the ~60 KiB left for its temporary file.
+  const cli_test::Run big = runCli("bench --sizes 10,20 --seeds 1 --plot " + plot + " --plot-size 3000x3000");
+  INFO(big.err);
+  CHECK(big.code == 1);
+  CHECK_THAT(big.err, Catch::Contains("replan-cli bench: writing " + plot + ": No space left on device"));
+  CHECK_THAT(big.out, Catch::Contains("### Expanded nodes"));  // the tables were printed before the plot
+  CHECK(cli_test::slurp(plot) == before);
+  size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  CHECK(files == 1);  // no temporary file left
 }

@@ -1,14 +1,25 @@
 #include "bench_plot.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 
 #include "args.h"
 #include "bench_report.h"
 #include "offscreen.h"
+#include "output.h"
 #include "png.h"
+#include "replan/map_io.h"
 #include "replan/registry.h"
+
+namespace fs = std::filesystem;
 
 namespace replan::cli {
 
@@ -167,7 +178,30 @@ void writeBenchPlot(const std::string& path, PlotSize size, const StudyConfig& c
   dl->AddText(font, fontPx * 0.9f, at, kInk, conditions);
   dl->AddText(font, fontPx * 0.9f, ImVec2(at.x, at.y + fontPx * 1.4f), kInk, "points: mean; whiskers: 95% CI");
   const std::vector<uint8_t>& pixels = ctx.endFrame(IM_COL32(255, 255, 255, 255));
-  headless::writePng(path, pixels.data(), size.width, size.height, 6);
+  const std::vector<uint8_t> png = headless::encodePng(pixels.data(), size.width, size.height, 6);
+  try {
+    writeFileAtomically(path, std::string(png.begin(), png.end()));
+  } catch (const std::runtime_error& e) {
+    throw OutputError(std::string("writing ") + e.what());  // "PATH: reason"
+  }
+}
+
+void checkPlotPath(const std::string& path) {
+  const std::string shown = "--plot " + path;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw ArgError(shown + ": is a directory");
+    // Never rename a PNG over /dev/null or a FIFO.
+    if (!S_ISREG(st.st_mode)) throw ArgError(shown + ": exists and is not a regular file");
+  } else if (errno != ENOENT) {
+    throw ArgError(shown + ": " + std::strerror(errno));
+  }
+  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+  const std::string probe = (dir / (".replan-plot-probe-" + std::to_string(::getpid()))).string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) throw ArgError(shown + ": cannot create a file in " + dir.string() + ": " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 }  // namespace replan::cli

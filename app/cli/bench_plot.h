@@ -16,7 +16,13 @@ struct PlotSize {
 class Args;
 PlotSize parsePlotSize(const Args& args);  // --plot-size WxH; ArgError if malformed or out of range
 
-// Throws std::runtime_error if the image cannot be written.
+// Before the study runs: ArgError unless `path` can take the plot, i.e. it
+// is a regular file or does not exist yet, in a folder where a file can be
+// created (checked by creating and removing one).
+void checkPlotPath(const std::string& path);
+
+// Draws the plot and writes it through a temporary file renamed over `path`,
+// so a failed write keeps an earlier plot. OutputError if it cannot be written.
 void writeBenchPlot(const std::string& path, PlotSize size, const StudyConfig& config,
                     const std::vector<StudyRun>& runs);
 

@@ -56,7 +56,10 @@ int cmdBench(int argc, char** argv) {
     for (const std::string& id : config.planners) plannerById(id);  // ArgError listing valid ids
     const std::string format = args.choice("format", {"md", "tsv"});
     PlotSize plotSize{};
-    if (args.has("plot")) plotSize = parsePlotSize(args);
+    if (args.has("plot")) {
+      plotSize = parsePlotSize(args);
+      checkPlotPath(args.str("plot"));  // before the study, which can take hours
+    }
 
     Progress progress("bench");
     const size_t totalRuns = config.sizes.size() * static_cast<size_t>(config.seeds) * config.planners.size();
