@@ -193,3 +193,13 @@ TEST_CASE("cli io: a map and scenario with a UTF-8 byte order mark are read") {
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("0\tastar\t"));
 }
+
+TEST_CASE("cli io: navigate with a sensor radius beyond the map runs (sensing is clipped to the map)") {
+  // The work bound itself is counted in core_sensor_bound_test; here the
+  // option's whole range is accepted and the run finishes normally.
+  const Run r = cli({"navigate", "--map", kAssets + "/maps/random100.map", "--start", "2,2", "--goal", "97,97",
+                     "--planner", "dstar-lite", "--sensor", "8192"});
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("dstar-lite\tyes\t"));
+}

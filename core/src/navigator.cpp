@@ -78,18 +78,26 @@ Navigator::Navigator(const Grid& trueWorld, Point start, Point goal, Planner& pl
 std::vector<Cell> Navigator::sense() {
   std::vector<Cell> changed;
   auto look = [&](int x, int y) {
-    if (!world_.inBounds(x, y)) return;
     const Cell c = world_.index(x, y);
+    ++cellsLookedAt_;
     sensed_[static_cast<size_t>(c)] = 1;
     if (belief_.blocked(c) != world_.blocked(c)) changed.push_back(c);
   };
   const int r = options_.sensorRadius;
   if (world_.connectivity() == Connectivity::Four && r == 1) {
     look(agent_.x, agent_.y);
-    for (size_t d = 0; d < 4; ++d) look(agent_.x + kDirDx[d], agent_.y + kDirDy[d]);
+    for (size_t d = 0; d < 4; ++d)
+      if (world_.inBounds(agent_.x + kDirDx[d], agent_.y + kDirDy[d])) look(agent_.x + kDirDx[d], agent_.y + kDirDy[d]);
   } else {
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx) look(agent_.x + dx, agent_.y + dy);
+    // The square clipped to the grid: a radius of 8192 on a 100x100 map looks
+    // at 10,000 cells, not 16385^2. In 64 bits, since agent +- r may overflow int.
+    const auto clip = [&](int centre, int size, int64_t d) {
+      return static_cast<int>(std::clamp<int64_t>(static_cast<int64_t>(centre) + d, 0, size - 1));
+    };
+    const int x0 = clip(agent_.x, world_.width(), -r), x1 = clip(agent_.x, world_.width(), r);
+    const int y0 = clip(agent_.y, world_.height(), -r), y1 = clip(agent_.y, world_.height(), r);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) look(x, y);
   }
   return changed;
 }

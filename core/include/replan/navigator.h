@@ -107,6 +107,10 @@ class Navigator {
   const Grid& belief() const { return belief_; }
   // Cells the agent has sensed at least once (for dimming unknown cells).
   bool sensed(Cell c) const { return sensed_[static_cast<size_t>(c)] != 0; }
+  // Cells looked at by all sensings so far (the sensor's work): each sensing
+  // looks only at the part of its square inside the grid, so a radius larger
+  // than the map costs at most one look per cell.
+  uint64_t cellsLookedAt() const { return cellsLookedAt_; }
   std::span<const uint8_t> sensedMask() const { return sensed_; }  // one byte per cell, nonzero = sensed
   Point agent() const { return agent_; }
   Point start() const { return start_; }
@@ -144,6 +148,7 @@ class Navigator {
   Grid world_;
   Grid belief_;
   std::vector<uint8_t> sensed_;
+  uint64_t cellsLookedAt_ = 0;
   Point start_, goal_, agent_;
   Planner& planner_;
   SearchOptions search_;
