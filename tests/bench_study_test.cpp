@@ -196,3 +196,42 @@ TEST_CASE("bench --plot on a full disk is exit 1 and keeps the earlier plot") {
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
   CHECK(files == 1);  // no temporary file left
 }
+
+TEST_CASE("an unsatisfiable density is an UnsolvableStudyError after kMaxWorldAttempts grids") {
+  StudyConfig c;
+  c.density = 0.9;
+  uint64_t calls = 0, last = 0;
+  try {
+    makeStudyWorld(c, 30, 0, [&](uint64_t failed) {
+      ++calls;
+      last = failed;
+    });
+    FAIL("a 30x30 world at density 0.9 was solvable");
+  } catch (const UnsolvableStudyError& e) {
+    CHECK_THAT(e.what(), Catch::StartsWith("no solvable 30x30 world at density 0.9 in 10000 random grids"));
+  }
+  CHECK(calls == kMaxWorldAttempts);
+  CHECK(last == kMaxWorldAttempts);
+  // At the paper's density a world comes within a few attempts, each reported.
+  c.density = 0.25;
+  uint64_t failed = 0;
+  const StudyWorld w = makeStudyWorld(c, 30, 0, [&](uint64_t n) { failed = n; });
+  CHECK(w.optimalCost < kInf);
+  CHECK(failed < 100);
+}
+
+TEST_CASE("bench refuses an unsatisfiable density with exit 2 before any run") {
+  // Density 0.5: 10x10 worlds exist (a few percent of the grids), 60x60 ones practically not.
+  StudyConfig c;
+  c.density = 0.5;
+  REQUIRE_NOTHROW(makeStudyWorld(c, 10, 0));
+  const cli_test::Run r = runCli("bench --sizes 10,60 --seeds 2 --density 0.5");
+  INFO(r.err);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("replan-cli bench: no solvable 60x60 world at density 0.5 in 10000 random grids") &&
+                        Catch::Contains("use a lower --density"));
+  CHECK_THAT(r.err, Catch::Contains("bench: 60x60: 2000 of 10000 random worlds unsolvable so far"));
+  CHECK_THAT(r.err, !Catch::Contains("internal error"));
+  CHECK_THAT(r.err, !Catch::Contains("runs, last:"));  // no navigation ran, not even for 10x10
+  CHECK(r.out.empty());
+}

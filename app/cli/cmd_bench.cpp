@@ -61,6 +61,15 @@ int cmdBench(int argc, char** argv) {
       checkPlotPath(args.str("plot"));  // before the study, which can take hours
     }
 
+    // The first world of every size before any run: a density no world of a
+    // size satisfies is refused now (exit 2), not after the smaller sizes ran.
+    for (int size : config.sizes)
+      makeStudyWorld(config, size, 0, [&](uint64_t failed) {
+        if (failed % 2000 == 0 && failed < kMaxWorldAttempts)
+          std::cerr << "bench: " << size << "x" << size << ": " << failed << " of " << kMaxWorldAttempts
+                    << " random worlds unsolvable so far at density " << config.density << "\n";
+      });
+
     Progress progress("bench");
     const size_t totalRuns = config.sizes.size() * static_cast<size_t>(config.seeds) * config.planners.size();
     size_t doneRuns = 0;

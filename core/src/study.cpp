@@ -1,6 +1,7 @@
 #include "replan/study.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "replan/generators.h"
@@ -33,11 +34,12 @@ double tCritical95(size_t dof) {
 
 }  // namespace
 
-StudyWorld makeStudyWorld(const StudyConfig& config, int size, int seedIndex) {
+StudyWorld makeStudyWorld(const StudyConfig& config, int size, int seedIndex,
+                          const std::function<void(uint64_t)>& onFailedAttempt) {
   const Point start{0, 0}, goal{size - 1, size - 1};
   // Seeds are derived from (baseSeed, size, seedIndex, attempt) so adding a
   // size or a seed never changes the other worlds.
-  for (uint64_t attempt = 0; attempt < 10000; ++attempt) {
+  for (uint64_t attempt = 0; attempt < kMaxWorldAttempts; ++attempt) {
     Rng mix(config.baseSeed * 0x100000001B3ull ^ (static_cast<uint64_t>(size) << 32) ^
             (static_cast<uint64_t>(seedIndex) << 12) ^ attempt);
     const uint64_t seed = mix.next();
@@ -46,8 +48,15 @@ StudyWorld makeStudyWorld(const StudyConfig& config, int size, int seedIndex) {
     g.setBlocked(goal, false);
     const double cost = trueOptimalCost(g, start, goal);
     if (cost < kInf) return {std::move(g), start, goal, seed, cost};
+    if (onFailedAttempt) onFailedAttempt(attempt + 1);
   }
-  throw std::runtime_error("no solvable world found at density " + std::to_string(config.density));
+  char density[32];
+  std::snprintf(density, sizeof density, "%g", config.density);
+  throw UnsolvableStudyError("no solvable " + std::to_string(size) + "x" + std::to_string(size) + " world at density " +
+                             density + " in " + std::to_string(kMaxWorldAttempts) + " random grids (seed index " +
+                             std::to_string(seedIndex) +
+                             "): above a density of about 0.41 opposite corners are rarely connected, the more rarely "
+                             "the larger the grid; use a lower --density or smaller --sizes");
 }
 
 std::vector<StudyRun> runStudy(const StudyConfig& config,

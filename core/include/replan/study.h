@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,24 @@ struct StudyWorld {
   double optimalCost = 0; // true-world shortest path cost
 };
 
-// The world for (size, seed index): deterministic, solvable.
-StudyWorld makeStudyWorld(const StudyConfig& config, int size, int seedIndex);
+// No solvable world within kMaxWorldAttempts: the density is too high for the
+// grid size. Bad input (the CLI exits 2), so an std::invalid_argument.
+class UnsolvableStudyError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Random worlds tried per (size, seed index) before giving up.
+inline constexpr uint64_t kMaxWorldAttempts = 10'000;
+
+// The world for (size, seed index): deterministic, solvable. Tries up to
+// kMaxWorldAttempts random grids; onFailedAttempt(n) is called after the n-th
+// unsolvable one (for progress). Throws UnsolvableStudyError when none is
+// solvable: above a density of about 0.41 (the site percolation threshold of
+// the square lattice, 1 - 0.5927) opposite corners are almost never connected
+// on large grids.
+StudyWorld makeStudyWorld(const StudyConfig& config, int size, int seedIndex,
+                          const std::function<void(uint64_t failedAttempts)>& onFailedAttempt = {});
 
 struct StudyRun {
   std::string planner;
