@@ -4,9 +4,13 @@
 // leaving the previous export byte for byte as it was.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <cerrno>
 #include <cstring>
@@ -188,6 +192,45 @@ TEST_CASE("render on a full disk stops at the first failed frame, exit 1, the ea
   CHECK_THAT(fresh.err, Catch::Contains("No space left on device (export stopped;") &&
                             Catch::Contains("new was not created)"));
   CHECK(snapshot(disk.path) == before);
+}
+
+TEST_CASE("render killed mid-export leaves the earlier export intact; the next export removes the stale staging",
+          "[render][cli][io]") {
+  const fs::path parent = scratch() / "killed", dir = parent / "frames";
+  smallExport(dir);
+  const auto before = snapshot(dir);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, 1);
+    ::dup2(devnull, 2);
+    ::execl(REPLAN_CLI, REPLAN_CLI, "render", "--size", "400x400", "--out", dir.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until the staging folder holds a few frames, then SIGKILL: no
+  // cleanup code runs.
+  fs::path staging;
+  for (int i = 0; i < 3000 && staging.empty(); ++i) {
+    for (const auto& e : fs::directory_iterator(parent))
+      if (e.path().filename().string().rfind(".frames.partial-", 0) == 0) {
+        std::error_code ec;
+        size_t n = 0;
+        for ([[maybe_unused]] const auto& f : fs::directory_iterator(e.path(), ec)) ++n;
+        if (n >= 3) staging = e.path();
+      }
+    if (staging.empty()) ::usleep(10'000);
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  REQUIRE_FALSE(staging.empty());
+  CHECK(WIFSIGNALED(status));
+  CHECK(snapshot(dir) == before);
+  CHECK(fs::exists(staging));  // what a kill leaves behind ...
+  smallExport(dir);
+  CHECK_FALSE(fs::exists(staging));  // ... the next export removes
+  CHECK(snapshot(parent).size() == 1 + 3);
 }
 
 TEST_CASE("render with stdout on a full disk (/dev/full) is exit 1 after a complete export", "[render][cli][io]") {

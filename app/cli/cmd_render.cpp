@@ -149,8 +149,9 @@ int run(const Args& args) {
   } catch (const headless::PngFileError& e) {
     // Stops at the first failed frame; `out` removes the staging folder, so
     // the previous export stays as it was.
+    std::error_code ec;
     throw OutputError("writing " + fs::path(e.path()).filename().string() + ": " + e.reason() + " (export stopped; " +
-                      outDir.string() + (fs::exists(outDir) ? " is unchanged)" : " was not created)"));
+                      outDir.string() + (fs::exists(outDir, ec) ? " is unchanged)" : " was not created)"));
   }
   out.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

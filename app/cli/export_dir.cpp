@@ -1,11 +1,13 @@
 #include "export_dir.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>  // renameat2 (glibc 2.28+, with _GNU_SOURCE, which g++ defines)
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
@@ -29,6 +31,22 @@ fs::path makeSibling(const fs::path& target, const char* tag) {
     const std::string path = stem + std::to_string(n);
     if (::mkdir(path.c_str(), 0777) == 0) return path;
     if (errno != EEXIST || n > 1000) throwOutputError("a folder beside " + target.string(), errno);
+  }
+}
+
+// Staging folders `.<name>.partial-PID-N` of exports whose process is gone
+// (killed mid-export): the target never depended on them, so they go.
+void removeStaleStaging(const fs::path& target) {
+  const std::string prefix = "." + target.filename().string() + ".partial-";
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(target.parent_path(), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code removeError;
+      fs::remove_all(e.path(), removeError);
+    }
   }
 }
 
@@ -72,7 +90,8 @@ ExportDir ExportDir::prepare(const std::string& option, const std::string& targe
       throw ArgError(shown + ": is a mount point; the export replaces the whole folder, give a folder inside it");
     for (const fs::directory_entry& e : fs::directory_iterator(abs, ec)) {
       const std::string name = e.path().filename().string();
-      if (!e.is_regular_file() || e.is_symlink() || !isExportFile(name))
+      std::error_code typeError;
+      if (e.symlink_status(typeError).type() != fs::file_type::regular || !isExportFile(name))
         throw ArgError(shown + ": holds '" + name +
                        "', which is not part of an earlier export; the export replaces the whole folder, so give a "
                        "new or empty folder");
@@ -83,6 +102,7 @@ ExportDir ExportDir::prepare(const std::string& option, const std::string& targe
   }
   fs::create_directories(abs.parent_path(), ec);
   if (ec) throw ArgError(shown + ": cannot create " + abs.parent_path().string() + ": " + ec.message());
+  removeStaleStaging(abs);
   ExportDir out(abs, makeSibling(abs, "partial"));
   if (st.st_mode) ::chmod(out.staging_.c_str(), st.st_mode & 07777);  // the replaced folder's permissions
   return out;

@@ -10,7 +10,8 @@
 // failed export leaves the previous one exactly as it was and no partial
 // frames anywhere. commit() swaps the two folders in one step
 // (renameat2 RENAME_EXCHANGE) where the filesystem can, else it renames the old
-// folder aside, the new one into place and then removes the old one.
+// folder aside, the new one into place and then removes the old one. Staging
+// folders left by a killed export are removed by the next prepare().
 #pragma once
 
 #include <filesystem>
