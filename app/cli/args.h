@@ -60,7 +60,8 @@ class Args {
   bool has(const std::string& name) const;
   // The raw value (the default if not given). ArgError if absent without default.
   std::string str(const std::string& name) const;
-  // Whole number in [min, max].
+  // Whole number in [min, max]: optional '-' and digits only, no '+', blanks
+  // or other characters, nothing that overflows.
   long long integer(const std::string& name, long long min, long long max) const;
   // Finite number in [min, max].
   double number(const std::string& name, double min, double max) const;
@@ -68,6 +69,15 @@ class Args {
   std::string choice(const std::string& name, const std::vector<std::string>& choices) const;
   // "X,Y" with two whole numbers, e.g. --start 3,4.
   Point point(const std::string& name) const;
+  // The items of "a,b,c"; an empty item (",a", "a,,b", "a,") is an ArgError.
+  std::vector<std::string> list(const std::string& name) const;
+  // "N,N,..." with every item a whole number in [min, max].
+  std::vector<long long> integerList(const std::string& name, long long min, long long max) const;
+  // "WxH" (or "WXH"), two whole numbers: W in [minWidth, max], H in [minHeight, max].
+  struct Dimensions {
+    int width, height;
+  };
+  Dimensions dimensions(const std::string& name, int minWidth, int minHeight, int max) const;
   // Was the switch given?
   bool isSet(const std::string& name) const;
 
@@ -90,11 +100,15 @@ class Args {
   std::map<std::string, std::string> values_;
 };
 
+// The paragraph on exit codes that ends every subcommand's --help.
+extern const char* const kExitCodes;
+
 // Parses, runs `body` and turns every outcome into an exit code:
 //   --help            -> help on stdout, 0
+//   OutputError (stdout or a file could not be written) -> "replan-cli CMD: writing ...: reason" on stderr, 1
 //   ArgError, MapError, std::invalid_argument (bad input) -> "replan-cli CMD: message" on stderr, 2
-//   any other exception (a bug or an unfinished part) -> "replan-cli CMD: internal error: ..." on stderr, 1
-// Otherwise the body's return value.
+//   any other exception (a bug) -> "replan-cli CMD: internal error: ..." on stderr, 1
+// Otherwise the body's return value, once stdout is flushed (a failed flush is an OutputError).
 int runCommand(Args& args, int argc, char** argv, const std::function<int()>& body);
 
 }  // namespace replan::cli

@@ -7,6 +7,7 @@
 #include "args.h"
 #include "commands.h"
 #include "load.h"
+#include "output.h"
 #include "replan/registry.h"
 
 namespace replan::cli {
@@ -54,20 +55,20 @@ int cmdPlanners(int argc, char** argv) {
   return runCommand(args, argc, argv, [&] {
     if (args.has("pseudo")) {
       const PlannerInfo& p = plannerById(args.str("pseudo"));
-      std::printf("%s\n\n", p.pseudo.title.c_str());
-      for (const std::string& line : p.pseudo.lines) std::printf("%s\n", line.c_str());
+      print("%s\n\n", p.pseudo.title.c_str());
+      for (const std::string& line : p.pseudo.lines) print("%s\n", line.c_str());
       return 0;
     }
     const bool full = args.isSet("long");
-    if (full) std::printf("id\tname\tkind\toptimal\tcapabilities\tparams\tsummary\n");
+    if (full) print("id\tname\tkind\toptimal\tcapabilities\tparams\tsummary\n");
     for (const PlannerInfo& p : plannerRegistry()) {
       if (!full) {
-        std::printf("%s\n", p.id.c_str());
+        print("%s\n", p.id.c_str());
         continue;
       }
-      std::printf("%s\t%s\t%s\t%s\t%s\t%s\t%s\n", p.id.c_str(), p.name.c_str(),
-                  p.kind == PlannerKind::Static ? "static" : "dynamic", optimalityText(p).c_str(),
-                  capabilitiesText(p).c_str(), paramsText(p).c_str(), p.summary.c_str());
+      print("%s\t%s\t%s\t%s\t%s\t%s\t%s\n", p.id.c_str(), p.name.c_str(),
+            p.kind == PlannerKind::Static ? "static" : "dynamic", optimalityText(p).c_str(),
+            capabilitiesText(p).c_str(), paramsText(p).c_str(), p.summary.c_str());
     }
     return 0;
   });

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <regex>
@@ -17,9 +16,11 @@
 #include "args.h"
 #include "commands.h"
 #include "demo_map.h"
+#include "export_dir.h"
 #include "load.h"
 #include "nav_pane.h"
 #include "offscreen.h"
+#include "output.h"
 #include "png.h"
 #include "replan/map_io.h"
 #include "replan/registry.h"
@@ -31,43 +32,10 @@ namespace fs = std::filesystem;
 namespace replan::cli {
 namespace {
 
-void sizeOf(const Args& args, int& w, int& h) {
-  const std::string s = args.str("size");
-  char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw ArgError("--size: expected WxH, e.g. 800x800, got '" + s + "'");
-  if (w < 64 || h < 64 || w > 8192 || h > 8192) throw ArgError("--size: each side must be 64..8192 pixels");
-}
-
-std::vector<std::string> splitIds(const std::string& s) {
-  std::vector<std::string> out;
-  size_t at = 0;
-  for (;;) {
-    const size_t comma = s.find(',', at);
-    out.push_back(s.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-    if (comma == std::string::npos) break;
-    at = comma + 1;
-  }
-  return out;
-}
-
-// Creates the directory, checks that a file can be written there, and removes
-// frames of an earlier export (frame_NNNNN.png) so the folder holds one run.
-fs::path prepareOutDir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw ArgError("--out: cannot create " + dir + ": " + ec.message());
-  const fs::path abs = fs::weakly_canonical(fs::absolute(dir));
-  const fs::path probe = abs / ".replan-write-test";
-  {
-    std::ofstream f(probe);
-    if (!f) throw ArgError("--out: cannot write into " + abs.string());
-  }
-  fs::remove(probe, ec);
-  static const std::regex frameName(R"(frame_\d{5,}\.png)");
-  for (const fs::directory_entry& e : fs::directory_iterator(abs, ec))
-    if (e.is_regular_file() && std::regex_match(e.path().filename().string(), frameName)) fs::remove(e.path(), ec);
-  return abs;
+// The files an export folder holds: frame_00000.png, frame_00001.png, ...
+bool isFrameName(const std::string& name) {
+  static const std::regex frame(R"(frame_\d{5,}\.png)");
+  return std::regex_match(name, frame);
 }
 
 // CPU seconds used by the whole process (all threads: drawing, llvmpipe, PNG).
@@ -99,12 +67,12 @@ int run(const Args& args) {
     if (world.blocked(p))
       throw ArgError(std::string(name) + ": (" + std::to_string(p.x) + "," + std::to_string(p.y) + ") is blocked");
   }
-  const std::vector<std::string> ids = splitIds(args.str("planner"));
+  const std::vector<std::string> ids = args.list("planner");
   if (ids.size() > 4) throw ArgError("--planner: at most 4 planners side by side");
   std::vector<const PlannerInfo*> infos;
   for (const std::string& id : ids) infos.push_back(&plannerById(id));
-  int width = 0, height = 0;
-  sizeOf(args, width, height);
+  const Args::Dimensions size = args.dimensions("size", 64, 64, 8192);
+  const int width = size.width, height = size.height;
   const uint64_t every = static_cast<uint64_t>(args.integer("every", 1, 1'000'000'000));
   const uint64_t maxFrames = static_cast<uint64_t>(args.integer("max-frames", 1, 10'000'000));
   NavigatorOptions navOptions;
@@ -115,7 +83,12 @@ int run(const Args& args) {
   const bool legend = !args.isSet("no-legend");
   std::vector<WorldChange> changes;
   if (args.has("changes")) changes = loadWorldChanges(args.str("changes"), &world);
-  const fs::path outDir = prepareOutDir(args.str("out"));
+  std::vector<SearchOptions> searches;  // per planner: a parameter one planner lacks is refused here, not mid-export
+  for (const PlannerInfo* info : infos) searches.push_back(searchOptionsOf(args, *info, infos.size() == 1));
+  // Every option is checked: only now is anything created. Frames go to a
+  // staging folder that replaces --out once the export is complete.
+  ExportDir out = ExportDir::prepare("--out", args.str("out"), isFrameName);
+  const fs::path& outDir = out.target();
 
   // --- run ------------------------------------------------------------------------
   // The context outlives the panes: their textures are freed with it current.
@@ -124,10 +97,8 @@ int run(const Args& args) {
   style.fillBackground = false;  // endFrame clears to the theme's background
   std::vector<std::unique_ptr<headless::NavPane>> panes;
   std::vector<render::GridRenderer> renderers(infos.size());
-  for (const PlannerInfo* info : infos)
-    panes.push_back(std::make_unique<headless::NavPane>(*info, world, start, goal,
-                                                        searchOptionsOf(args, *info, infos.size() == 1), navOptions,
-                                                        changes));
+  for (size_t i = 0; i < infos.size(); ++i)
+    panes.push_back(std::make_unique<headless::NavPane>(*infos[i], world, start, goal, searches[i], navOptions, changes));
 
   const unsigned cores = std::thread::hardware_concurrency();
   headless::PngWriter writer(cores > 2 ? 2 : 1, 1);
@@ -144,7 +115,7 @@ int run(const Args& args) {
     const std::vector<uint8_t>& px = gl.endFrame(style.theme.background);
     std::vector<uint8_t> copy = writer.takeBuffer();
     copy.assign(px.begin(), px.end());
-    writer.write((outDir / frameName(frames)).string(), std::move(copy), width, height);
+    writer.write((out.staging() / frameName(frames)).string(), std::move(copy), width, height);
     ++frames;
     for (auto& p : panes) p->clearUpdated();
   };
@@ -154,27 +125,36 @@ int run(const Args& args) {
     return true;
   };
 
-  uint64_t ticks = 0, ticksSinceFrame = 1;
-  if (maxFrames > 1) {  // the initial state, unless the one frame allowed is the final one
-    writeFrame();
-    ticksSinceFrame = 0;
-  }
-  while (!allDone()) {
-    for (auto& p : panes) p->step();
-    ++ticks;
-    ++ticksSinceFrame;
-    if (ticks % every == 0 && frames + 1 < maxFrames && !allDone()) {
+  try {
+    uint64_t ticks = 0, ticksSinceFrame = 1;
+    if (maxFrames > 1) {  // the initial state, unless the one frame allowed is the final one
       writeFrame();
       ticksSinceFrame = 0;
     }
+    while (!allDone()) {
+      for (auto& p : panes) p->step();
+      ++ticks;
+      ++ticksSinceFrame;
+      if (ticks % every == 0 && frames + 1 < maxFrames && !allDone()) {
+        writeFrame();
+        ticksSinceFrame = 0;
+      }
+    }
+    if (ticksSinceFrame > 0) {
+      // The final state: the whole trajectory, without step highlights, so it
+      // is the same picture whatever --every and --max-frames were.
+      for (auto& p : panes) p->clearUpdated();
+      writeFrame();
+    }
+    writer.finish();
+  } catch (const headless::PngFileError& e) {
+    // Stops at the first failed frame; `out` removes the staging folder, so
+    // the previous export stays as it was.
+    std::error_code ec;
+    throw OutputError("writing " + fs::path(e.path()).filename().string() + ": " + e.reason() + " (export stopped; " +
+                      outDir.string() + (fs::exists(outDir, ec) ? " is unchanged)" : " was not created)"));
   }
-  if (ticksSinceFrame > 0) {
-    // The final state: the whole trajectory, without step highlights, so it
-    // is the same picture whatever --every and --max-frames were.
-    for (auto& p : panes) p->clearUpdated();
-    writeFrame();
-  }
-  writer.finish();
+  out.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpuMs = (processCpuSeconds() - cpu0) * 1000.0;
 
@@ -197,8 +177,8 @@ int run(const Args& args) {
                 frames ? cpuMs / static_cast<double>(frames) : 0.0);
   std::cerr << rate << std::flush;
   // Last, on stdout: where the frames are.
-  std::cout << "wrote " << frames << " frames to " << outDir.string() << " (" << frameName(0) << " .. "
-            << frameName(frames - 1) << ")" << std::endl;
+  print("wrote %llu frames to %s (%s .. %s)\n", static_cast<unsigned long long>(frames), outDir.c_str(),
+        frameName(0).c_str(), frameName(frames - 1).c_str());
   return 0;
 }
 
@@ -210,7 +190,8 @@ int cmdRender(int argc, char** argv) {
       .optional("start", "X,Y", "start cell, x = column, y = row (required with --map; demo: 2,8)")
       .optional("goal", "X,Y", "goal cell (required with --map; demo: 21,8)")
       .optional("planner", "ID[,ID...]", "planner id(s); 2 to 4 ids run side by side, stepped together", demoPlanner().id)
-      .required("out", "DIR", "folder for frame_00000.png, frame_00001.png, ... (earlier frame_*.png there are removed)")
+      .required("out", "DIR", "folder for frame_00000.png, frame_00001.png, ...; replaced as a whole once the export is "
+                              "complete, so it must be new, empty or hold only an earlier export's frames")
       .optional("size", "WxH", "image size in pixels", "800x800")
       .optional("every", "K", "one frame every K steps (a step = one expansion or one agent move)", "1")
       .optional("max-frames", "N", "at most N frames; the last one is always the final state", "10000")
@@ -223,7 +204,7 @@ int cmdRender(int argc, char** argv) {
   addSearchOptions(args);
   args.note("Without --map, `replan-cli render --out frames` exports the demo: D* Lite walking into two walls it "
             "could not see and repairing its plan.\nPrints the number of frames and their folder on stdout; per "
-            "planner outcome and frames/s on stderr. Exit 0 on success, 2 on bad input.");
+            "planner outcome and frames/s on stderr.");
   return runCommand(args, argc, argv, [&] { return run(args); });
 }
 
