@@ -465,8 +465,8 @@ PlannerInfo describeIdaStar() {
   info.name = "IDA*";
   info.optimality = Optimality::Optimal;
   info.summary =
-      "depth-first iterations under a rising f threshold; memory linear in the path, but it re-expands cells "
-      "(exponential on open grids), hence its work bound";
+      "depth-first iterations under a rising f threshold; memory linear in the path, but transpositions make it "
+      "exponential on open maps, hence its work bound";
   info.params = {maxExpansionsParam()};
   PseudoCodeBuilder b("IDA*");
   b.line("procedure IDA*(start, goal)")
