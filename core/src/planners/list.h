@@ -2,9 +2,12 @@
 // list twice (declarations, then the table); a planner's file defines its
 // describe function.
 REPLAN_PLANNER(describeBfs)
+REPLAN_PLANNER(describeDfs)
 REPLAN_PLANNER(describeDijkstra)
 REPLAN_PLANNER(describeBestFirst)
 REPLAN_PLANNER(describeAStar)
+REPLAN_PLANNER(describeWeightedAStar)
+REPLAN_PLANNER(describeThetaStar)
 REPLAN_PLANNER(describeForwardAStar)
 REPLAN_PLANNER(describeRtaa)
 REPLAN_PLANNER(describeLrta)
