@@ -94,9 +94,17 @@ TEST_CASE("cli: planners --long adds name, kind and parameters") {
   const auto rows = lines(r.out);
   REQUIRE(rows.size() == replan::plannerRegistry().size() + 1);
   CHECK(rows[0] == "id\tname\tkind\toptimal\tcapabilities\tparams\tsummary");
-  CHECK_THAT(rows[4], Catch::StartsWith("astar\tA*\tstatic\tyes\t-\t-\t"));
-  CHECK_THAT(rows[6], Catch::StartsWith("rtaa\tRTAA*\tdynamic\tno\tlearns-h\tlookahead=0"));
-  CHECK_THAT(rows[9], Catch::StartsWith("dstar-lite\tD* Lite\tdynamic\tyes\tincremental,rhs\t-\t"));
+  // Rows in registry order; a few checked in full, found by id so new planners may come anywhere.
+  auto row = [&](const std::string& id) {
+    for (size_t i = 0; i < replan::plannerRegistry().size(); ++i)
+      if (replan::plannerRegistry()[i].id == id) return rows[i + 1];
+    return std::string("no planner ") + id;
+  };
+  for (size_t i = 0; i < replan::plannerRegistry().size(); ++i)
+    CHECK_THAT(rows[i + 1], Catch::StartsWith(replan::plannerRegistry()[i].id + "\t"));
+  CHECK_THAT(row("astar"), Catch::StartsWith("astar\tA*\tstatic\tyes\t-\t-\t"));
+  CHECK_THAT(row("rtaa"), Catch::StartsWith("rtaa\tRTAA*\tdynamic\tno\tlearns-h\tlookahead=0"));
+  CHECK_THAT(row("dstar-lite"), Catch::StartsWith("dstar-lite\tD* Lite\tdynamic\tyes\tincremental,rhs\t-\t"));
 }
 
 TEST_CASE("cli: solve with astar gives the scenario's optimal costs") { checkSolveMatchesOptimal("astar"); }

@@ -137,7 +137,7 @@ void requireNotBelow(const NavigationResult& r, const Counters& before) {
 }
 
 // The trajectory since start(): free cells of the true world, legal moves, and
-// the result's moves and cost describe it.
+// the result's moves and cost (as requireTrailCost allows) describe it.
 void requireTrajectory(const Navigator& nav) {
   const Grid& w = nav.trueWorld();
   const std::vector<Cell>& trail = nav.trail();
@@ -154,7 +154,7 @@ void requireTrajectory(const Navigator& nav) {
     REQUIRE(step > 0);  // neighbours, no corner cut
     cost += step;
   }
-  REQUIRE(r.cost == Approx(cost).epsilon(1e-12));
+  requireTrailCost(segmentCosts(nav.planner()), w, trail, r.cost, cost);
 }
 
 // With a static true world the belief only ever learns the truth: sensed
@@ -361,8 +361,11 @@ TEST_CASE("navigator moves: relocation begins a new trajectory and may leave an 
     CHECK(nav.result().searches == stuck.searches + 1);
     const NavigationResult r = nav.run();
     CHECK(r.reached);
-    CHECK(r.moves == 5);  // 3 right, 2 down
-    CHECK(r.cost == 5);
+    // 3 right, 2 down for the optimal planners; no fewer for any.
+    CHECK(r.moves >= 5);
+    if (info.optimal()) CHECK(r.moves == 5);
+    if (info.has(kCapAnyAngle)) CHECK((r.cost >= std::hypot(3, 2) - 1e-9 && r.cost <= 5 + 1e-9));
+    else CHECK(r.cost == r.moves);
     CHECK(r.expanded >= stuck.expanded);
     CHECK(nav.trail().front() == world.index(3, 0));
     CHECK(nav.belief().blocked(2, 2));  // the wall learned before the relocation is still known
@@ -412,7 +415,11 @@ TEST_CASE("navigator moves: known-world edits after the end reach the planner wh
     REQUIRE(nav.relocateAgent({0, 0}));
     const NavigationResult r = nav.run();
     REQUIRE(r.reached);
-    CHECK(r.cost == oracle::shortestCost(nav.trueWorld(), {0, 0}, {6, 1}));
+    // The new wall is in the plan's way: the cost is the detour's, as the descriptor promises it.
+    const double optimal = oracle::shortestCost(nav.trueWorld(), {0, 0}, {6, 1});
+    if (info.has(kCapAnyAngle)) CHECK((r.cost >= std::hypot(6, 1) - 1e-9 && r.cost <= optimal + 1e-9));
+    else if (info.optimal()) CHECK(r.cost == optimal);
+    else CHECK(r.cost >= optimal);
     for (Cell c : nav.trail()) CHECK_FALSE(nav.trueWorld().blocked(c));
   }
 }

@@ -109,8 +109,8 @@ size_t countOf(const std::vector<std::string>& log, const std::string& entry) {
 }
 
 // Checks what must hold for every finished run: the trail starts at the start,
-// uses only cells free in `world` and legal moves, and its cost and length are
-// what the result says.
+// uses only cells free in `world` and legal moves, and its cost (as
+// requireTrailCost allows) and length are what the result says.
 void checkTrajectory(const Navigator& nav, const Grid& world) {
   const NavigationResult r = nav.result();
   const std::vector<Cell>& trail = nav.trail();
@@ -126,7 +126,7 @@ void checkTrajectory(const Navigator& nav, const Grid& world) {
     REQUIRE(step > 0);
     cost += step;
   }
-  REQUIRE(r.cost == Approx(cost).epsilon(1e-12));
+  requireTrailCost(segmentCosts(nav.planner()), world, trail, r.cost, cost);
   if (r.reached) REQUIRE(nav.agent() == nav.goal());
 }
 
@@ -496,25 +496,29 @@ NavigatorOptions optionsFor(const RandomWorld& w, bool known = false) {
   return o;
 }
 
-// Drives the run move by move, checking every move against the true world
-// as it is at that moment; applies `script` as the moves come.
+// Drives the run move by move, checking every move (and its cost, as
+// requireMoveCost allows) against the true world as it is at that moment;
+// applies `script` as the moves come.
 NavigationResult runChecked(Navigator& nav, WorldChangeScript* script = nullptr) {
   if (script) script->applyDue(nav);
+  const bool segments = segmentCosts(nav.planner());
   double cost = nav.result().cost;
   while (!nav.done()) {
     const Cell from = nav.trueWorld().index(nav.agent());
     const uint64_t moves = nav.result().moves;
+    const double paid = nav.result().cost;
     nav.stepMove();
     if (nav.result().moves == moves) continue;
     REQUIRE(nav.result().moves == moves + 1);
     const Cell to = nav.trueWorld().index(nav.agent());
     const double step = nav.trueWorld().edgeCost(from, to);
-    REQUIRE(step > 0);  // never into a blocked cell, never across a blocked corner
+    requireMoveCost(segments, nav.result().cost - paid, step);
     cost += step;
     if (script) script->applyDue(nav);
   }
   const NavigationResult r = nav.result();
-  REQUIRE(r.cost == Approx(cost).epsilon(1e-12));
+  if (segments) REQUIRE(r.cost <= cost + 1e-9);
+  else REQUIRE(r.cost == Approx(cost).epsilon(1e-12));
   REQUIRE(r.moves == nav.trail().size() - 1);
   return r;
 }
@@ -540,8 +544,9 @@ TEST_CASE("navigator: every planner reaches the goal on hundreds of solvable unk
       checkTrajectory(nav, w.grid);
       double trailCost = 0;
       REQUIRE(oracle::validPath(w.grid, nav.trail(), w.start, w.goal, &trailCost));
-      REQUIRE(r.cost == Approx(trailCost));
-      REQUIRE(r.cost >= w.optimal - 1e-9);
+      requireTrailCost(segmentCosts(*planner), w.grid, nav.trail(), r.cost, trailCost);
+      // Any-angle trajectories may beat the grid optimum (requireTrailCost bounds them).
+      if (!segmentCosts(*planner)) REQUIRE(r.cost >= w.optimal - 1e-9);
       REQUIRE(r.searches >= 1);
       REQUIRE(r.searches == planner->stats().searches);
       REQUIRE(r.expanded == planner->stats().expanded);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "nav_compare.h"
 #include "oracle.h"
 #include "test_scale.h"
 #include "replan/generators.h"
@@ -141,7 +142,9 @@ void runRound(const Round& r, Outcomes& out) {
   uint64_t steps = 0, moves = 0;
   int bursts = 0;
   double cost = 0;  // of the moves made, each in the world as it was at the time
+  const bool segments = segmentCosts(*planner);
   while (!nav.done()) {
+    const double paid = nav.result().cost;
     if (nav.moves() < r.paintUntilMove && bursts < 80 && rng.below(3) == 0) {
       ++bursts;
       paint(nav, rng, out);
@@ -164,6 +167,9 @@ void runRound(const Round& r, Outcomes& out) {
       const double c = world.edgeCost(trail[trail.size() - 2], trail.back());
       STRESS_CHECK(c > 0, "illegal move " << trail[trail.size() - 2] << " -> " << trail.back());
       cost += c;
+      // Any-angle plans charge a segment its length: each move at most its edge cost (nav_compare.h).
+      const double charged = nav.result().cost - paid;
+      if (segments) STRESS_CHECK(charged > 0 && charged <= c + 1e-9, "a move of cost " << c << " charged " << charged);
     }
     STRESS_CHECK(trail.back() == world.index(nav.agent()), "trail does not end at the agent");
     STRESS_CHECK(!world.blocked(nav.agent()), "the agent stands on an obstacle at " << nav.agent().x << ","
@@ -171,7 +177,8 @@ void runRound(const Round& r, Outcomes& out) {
   }
 
   const NavigationResult res = nav.result();
-  REQUIRE(res.cost == Approx(cost).margin(1e-9));
+  if (segments) REQUIRE(res.cost <= cost + 1e-9);
+  else REQUIRE(res.cost == Approx(cost).margin(1e-9));
   REQUIRE(res.moves == moves);
   const Grid& world = nav.trueWorld();
   if (r.known) REQUIRE(nav.belief() == world);

@@ -111,8 +111,8 @@ inline bool clearSegment(const replan::Grid& g, replan::Point a, replan::Point b
 }
 
 // validPath for planners whose consecutive cells may be the ends of a
-// straight segment (jump points, any-angle): neighbours must be a legal move,
-// other steps a clear segment costing its euclidean length.
+// straight segment (jump points, any-angle): a legal move costs its move
+// cost, any other step must be a clear segment and costs its euclidean length.
 inline bool validSegmentPath(const replan::Grid& g, const std::vector<replan::Cell>& path, replan::Point s,
                              replan::Point t, double* cost = nullptr) {
   if (path.empty()) return false;
@@ -125,9 +125,12 @@ inline bool validSegmentPath(const replan::Grid& g, const std::vector<replan::Ce
     if (dx == 0 && dy == 0) return false;
     if (std::abs(dx) <= 1 && std::abs(dy) <= 1) {
       double step = 0;
-      if (!validPath(g, {path[i - 1], path[i]}, q, p, &step)) return false;
-      total += step;
-      continue;
+      if (validPath(g, {path[i - 1], path[i]}, q, p, &step)) {
+        total += step;
+        continue;
+      }
+      // Not a move: a diagonal on a 4-connected grid may still be a segment
+      // (grid_geometry.h's stepCost); anything else fails the segment test too.
     }
     if (!clearSegment(g, q, p)) return false;
     total += std::sqrt(double(dx) * dx + double(dy) * dy);
