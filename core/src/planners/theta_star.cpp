@@ -11,8 +11,9 @@
 // Costs are fixed_cost.h integers: a segment along one of the 8 directions is
 // exact, any other its euclidean length rounded down (segmentCost). In exact
 // arithmetic the line through parent(s) never costs more than the route
-// through s (triangle inequality); rounding can make it a few 2^-32 units
-// dearer, and then s is taken. Relaxing with the smaller of the two keeps the
+// through s (triangle inequality); rounding could make it a few 2^-32 units
+// more (never seen on the test grids, but one comparison rules it out), and
+// then s is taken. Relaxing with the smaller of the two keeps the
 // argument that bounds the result: every cell is expanded with g at most its
 // shortest grid distance, up to a few units of rounding in the euclidean h
 // (the route through s is A*'s relaxation, and that h is consistent with the
