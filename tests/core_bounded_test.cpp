@@ -15,6 +15,7 @@
 
 #include "oracle.h"
 #include "replan/generators.h"
+#include "replan/grid_geometry.h"
 #include "replan/navigator.h"
 #include "replan/registry.h"
 
@@ -162,13 +163,16 @@ TEST_CASE("every planner handles 1xN and Nx1 corridors, open and cut", "[bounded
       cut.setBlocked(vertical ? Point{0, n / 2} : Point{n / 2, 0}, true);
       for (const PlannerInfo& info : plannerRegistry()) {
         INFO(info.id << (vertical ? " Nx1" : " 1xN"));
+        // Jump and any-angle planners join the corridor's ends with one segment.
+        const bool segments = info.has(kCapJumps) || info.has(kCapAnyAngle);
         std::vector<Cell> path;
         REQUIRE(solve(info.id, open, first, last, 0, &path) == Status::Found);
         double cost = 0;
-        CHECK(oracle::validPath(open, path, first, last, &cost));
+        if (segments) CHECK(oracle::validSegmentPath(open, path, first, last, &cost));
+        else CHECK(oracle::validPath(open, path, first, last, &cost));
         CHECK(cost == n - 1);
         REQUIRE(solve(info.id, open, last, first, 0, &path) == Status::Found);
-        CHECK(path.size() == n);
+        CHECK((segments ? densePath(open, path).cells.size() : path.size()) == n);
         CHECK(solve(info.id, cut, first, last) == Status::NoPath);
         CHECK(solve(info.id, cut, last, first) == Status::NoPath);
       }

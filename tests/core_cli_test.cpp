@@ -94,9 +94,17 @@ TEST_CASE("cli: planners --long adds name, kind and parameters") {
   const auto rows = lines(r.out);
   REQUIRE(rows.size() == replan::plannerRegistry().size() + 1);
   CHECK(rows[0] == "id\tname\tkind\toptimal\tcapabilities\tparams\tsummary");
-  CHECK_THAT(rows[4], Catch::StartsWith("astar\tA*\tstatic\tyes\t-\t-\t"));
-  CHECK_THAT(rows[6], Catch::StartsWith("rtaa\tRTAA*\tdynamic\tno\tlearns-h\tlookahead=0"));
-  CHECK_THAT(rows[9], Catch::StartsWith("dstar-lite\tD* Lite\tdynamic\tyes\tincremental,rhs\t-\t"));
+  // Rows follow the registry's order; looked up by id so a new planner does not shift them.
+  auto row = [&](const std::string& id) {
+    for (const std::string& line : rows)
+      if (line.rfind(id + "\t", 0) == 0) return line;
+    return std::string("no row for ") + id;
+  };
+  for (size_t i = 0; i < replan::plannerRegistry().size(); ++i)
+    CHECK(rows[i + 1] == row(replan::plannerRegistry()[i].id));
+  CHECK_THAT(row("astar"), Catch::StartsWith("astar\tA*\tstatic\tyes\t-\t-\t"));
+  CHECK_THAT(row("rtaa"), Catch::StartsWith("rtaa\tRTAA*\tdynamic\tno\tlearns-h\tlookahead=0"));
+  CHECK_THAT(row("dstar-lite"), Catch::StartsWith("dstar-lite\tD* Lite\tdynamic\tyes\tincremental,rhs\t-\t"));
 }
 
 TEST_CASE("cli: solve with astar gives the scenario's optimal costs") { checkSolveMatchesOptimal("astar"); }

@@ -366,6 +366,23 @@ class BestFirstPlanner : public Planner {
     if (recordEvents_) emit(EventType::Generated, toUser(q), gValue(g), hValue(h));
   }
 
+  // kFarParents: gives q the cost g and the parent without opening it, for a
+  // cell the policy expands on the spot (JPS's intermediate jump points, Harabor
+  // & Grastien 2014), if q is not open and g beats what it has; true if it
+  // did. q is then neither open nor closed (settled()); nothing is counted,
+  // and a later relax() that lowers g opens it as usual.
+  bool settle(int32_t q, FixedCost g, int32_t parent) requires kFarParents {
+    Node& m = nodes_[static_cast<size_t>(q)];
+    const bool fresh = (m.meta & ~0xFFu) != sidTag_;
+    if (!fresh && ((m.meta & kOpen) || g >= m.g)) return false;
+    m.g = g;
+    m.meta = sidTag_;
+    parent_[static_cast<size_t>(q)] = parent;
+    return true;
+  }
+  // Given a cost in this search by settle() and not opened since.
+  bool settled(int32_t p) const { return touched(p) && !(nodes_[static_cast<size_t>(p)].meta & (kOpen | kClosed)); }
+
  private:
   // Calls f.operator()<H>() with the search's heuristic as a constant.
   template <class F>

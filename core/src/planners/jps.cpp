@@ -1,0 +1,304 @@
+// Jump Point Search (Harabor & Grastien, AAAI 2011; block-based jumps after
+// "Improving Jump Point Search", ICAPS 2014) for 8-connected grids under the
+// MovingAI rule (no corner cutting). A* over jump points: an expanded cell
+// keeps only the directions an optimal path through it can continue in
+// (pruned by the direction it was reached from), and jumps along each until
+// the goal, a cell with a forced neighbour, or a wall.
+//
+// Without corner cutting, forced neighbours arise only on straight moves: a
+// side cell that is free where the side cell one step back is blocked. A
+// diagonal jump has none of its own; it stops at a cell from which one of
+// its two straight parts reaches a jump point, testing both at every step.
+// Straight scans test 63 cells per word on bit rows (horizontal) and on a
+// transposed copy, bit columns (vertical), kept in sync by cellsChanged().
+//
+// On a 4-connected grid (the descriptor says 8 only) it expands like A*.
+#include <algorithm>
+#include <cstring>
+
+#include "engine/best_first_search.h"
+#include "jps_lines.h"
+#include "replan/registry.h"
+
+namespace replan {
+
+namespace {
+
+using search::BitLines;
+using search::FixedCost;
+using search::ScanStop;
+
+// Dir for a step (dx, dy), indexed [dy + 1][dx + 1]; 8 for (0, 0).
+constexpr unsigned kDirOf[3][3] = {{4, 0, 7}, {1, 8, 3}, {5, 2, 6}};
+constexpr unsigned dirBit(int dx, int dy) { return 1u << kDirOf[dy + 1][dx + 1]; }
+constexpr int sign(int v) { return (v > 0) - (v < 0); }
+
+struct JpsPolicy {
+  static constexpr bool kFifo = false, kUseG = true, kUseH = true, kReopen = true, kLearned = false,
+                        kBudget = false;
+  static constexpr bool kCustomExpand = true, kFarParents = true, kExtraFlags = true;
+
+  template <class S>
+  void onGridPrepared(const S& s) {
+    const int w = s.stride(), h = s.height() + 2;
+    rows_.reset(h, w);
+    cols_.reset(w, h);
+    const uint8_t* fr = s.freeCells();
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (fr[y * w + x]) {
+          rows_.set(y, x, true);
+          cols_.set(x, y, true);
+        }
+    stamps_.clear();  // another layout: allocated again when a recorded jump needs it
+  }
+
+  template <class S>
+  void onCellChanged(const S& s, int32_t p) {
+    const int y = s.rowOf(p), x = p - y * s.stride();
+    const bool free = s.freeCells()[p] != 0;
+    rows_.set(y, x, free);
+    cols_.set(x, y, free);
+  }
+
+  template <class S>
+  void onSearchStarted(const S& s) {
+    if (s.searchId() < stampedSearch_) std::fill(stamps_.begin(), stamps_.end(), 0u);  // ids wrapped
+    stampedSearch_ = s.searchId();
+    goal_ = s.goalCell();
+    goalY_ = s.rowOf(goal_);
+    goalX_ = goal_ - goalY_ * s.stride();
+  }
+
+  // kScanned: passed over by a recorded jump; kMarked: an intermediate jump
+  // point (settled, never on the open list).
+  template <class S>
+  uint8_t extraFlags(const S& s, int32_t p) const {
+    const bool scanned = s.searchId() == stampedSearch_ && !stamps_.empty() && stamps_[static_cast<size_t>(p)] == stampedSearch_;
+    return (scanned ? kScanned : 0) | (s.settled(p) ? kMarked : 0);
+  }
+
+  template <Heuristic H, class S>
+  void expand(S& s, int32_t p) {
+    if (!s.eightConnected()) return expandMoves<H>(s, p);
+    if (s.recording()) {
+      if (stamps_.size() != s.nodeCount()) stamps_.assign(s.nodeCount(), 0u);
+      expandJumps<H, true>(s, p);
+    } else {
+      expandJumps<H, false>(s, p);
+    }
+  }
+
+ private:
+  template <Heuristic H, class S>
+  void expandMoves(S& s, int32_t p) {
+    const unsigned legal = s.legalMoves(p);
+    const FixedCost g = s.gOf(p);
+    for (unsigned i = 0; i < s.dirCount(); ++i) {
+      const unsigned d = s.dirAt(i);
+      if ((legal >> d) & 1u) s.template relax<H>(p + s.offset(d), g + s.moveCost(d), p);
+    }
+  }
+
+  template <Heuristic H, bool Rec, class S>
+  void expandJumps(S& s, int32_t p) {
+    const int w = s.stride();
+    const int y = s.rowOf(p), x = p - y * w;
+    const int32_t parent = s.parentOf(p);
+    const unsigned dirs = parent == p ? 0xFFu : pruned(s.freeCells(), p, w, x - s.columnOf(parent), y - s.rowOf(parent));
+    for (unsigned i = 0; i < 8; ++i) {
+      const unsigned d = s.dirAt(i);
+      if (!((dirs >> d) & 1u)) continue;
+      switch (static_cast<Dir>(d)) {
+        case Dir::Up: straight<H, Rec, 0, -1>(s, p, x, y); break;
+        case Dir::Left: straight<H, Rec, -1, 0>(s, p, x, y); break;
+        case Dir::Down: straight<H, Rec, 0, 1>(s, p, x, y); break;
+        case Dir::Right: straight<H, Rec, 1, 0>(s, p, x, y); break;
+        case Dir::UpLeft: diagonal<H, Rec, -1, -1>(s, p, x, y); break;
+        case Dir::DownLeft: diagonal<H, Rec, -1, 1>(s, p, x, y); break;
+        case Dir::DownRight: diagonal<H, Rec, 1, 1>(s, p, x, y); break;
+        case Dir::UpRight: diagonal<H, Rec, 1, -1>(s, p, x, y); break;
+      }
+    }
+  }
+
+  // The directions worth following out of p, reached moving by (ex, ey)
+  // (any length; only the signs count).
+  static unsigned pruned(const uint8_t* fr, int32_t p, int w, int ex, int ey) {
+    const int dx = sign(ex), dy = sign(ey);
+    if (dx != 0 && dy != 0) return dirBit(dx, 0) | dirBit(0, dy) | dirBit(dx, dy);
+    unsigned dirs = dirBit(dx, dy);
+    if (dy == 0) {
+      for (int t = -1; t <= 1; t += 2)
+        if (fr[p + t * w] && !fr[p - dx + t * w]) dirs |= dirBit(0, t) | dirBit(dx, t);
+    } else {
+      for (int t = -1; t <= 1; t += 2)
+        if (fr[p + t] && !fr[p + t - dy * w]) dirs |= dirBit(t, 0) | dirBit(t, dy);
+    }
+    return dirs;
+  }
+
+  // The straight jump from p = (x, y), offered to the open list with parent p.
+  template <Heuristic H, bool Rec, int DX, int DY, class S>
+  void straight(S& s, int32_t p, int x, int y) {
+    const int32_t j = jumpStraight<Rec, DX, DY>(s, x, y);
+    if (j < 0) return;
+    const int32_t n = DY == 0 ? j - p : (j - p) / s.stride();  // signed cells along the line
+    s.template relax<H>(j, s.gOf(p) + search::segmentCost(DY == 0 ? n : 0, DY == 0 ? 0 : n), p);
+  }
+
+  // From (x, y) along its row (DY == 0) or column: the jump point, or -1.
+  template <bool Rec, int DX, int DY, class S>
+  int32_t jumpStraight(S& s, int x, int y) {
+    const int w = s.stride();
+    if constexpr (DY == 0) {
+      const int goal = y == goalY_ ? goalX_ : search::kNoGoal;
+      const ScanStop st = DX > 0 ? rows_.forward(y, x, goal) : rows_.backward(y, x, goal);
+      if constexpr (Rec)
+        for (int c = x + DX; c != st.pos; c += DX) mark(s, y * w + c);
+      return st.found ? y * w + st.pos : -1;
+    } else {
+      const int goal = x == goalX_ ? goalY_ : search::kNoGoal;
+      const ScanStop st = DY > 0 ? cols_.forward(x, y, goal) : cols_.backward(x, y, goal);
+      if constexpr (Rec)
+        for (int c = y + DY; c != st.pos; c += DY) mark(s, c * w + x);
+      return st.found ? st.pos * w + x : -1;
+    }
+  }
+
+  // The diagonal jump from p = (x, y). A cell from which a straight part
+  // reaches a jump point is itself one; instead of opening it, it is
+  // expanded on the spot (settle): its straight jump points are offered with
+  // it as their parent, and the diagonal goes on from it (Harabor & Grastien
+  // 2014, pruning intermediate jump points). Where it already has a cost as
+  // good, or is open, it is offered to the open list as plain JPS does.
+  template <Heuristic H, bool Rec, int DX, int DY, class S>
+  void diagonal(S& s, int32_t p, int x, int y) {
+    const uint8_t* fr = s.freeCells();
+    const int32_t sx = DX, sy = DY * s.stride();
+    int32_t from = p;
+    FixedCost g = s.gOf(p);
+    for (int32_t c = p;;) {
+      if (!fr[c + sx] || !fr[c + sy] || !fr[c + sx + sy]) return;  // no corner cutting
+      c += sx + sy;
+      x += DX;
+      y += DY;
+      g += search::kDiagonal;  // g(from) + the diagonal from `from` to c
+      if (c == goal_) return s.template relax<H>(c, g, from);
+      const int32_t h = jumpStraight<Rec, DX, 0>(s, x, y);
+      const int32_t v = jumpStraight<Rec, 0, DY>(s, x, y);
+      if (h < 0 && v < 0) {
+        if constexpr (Rec) mark(s, c);
+        continue;
+      }
+      if (!s.settle(c, g, from)) return s.template relax<H>(c, g, from);
+      if (h >= 0) s.template relax<H>(h, g + search::segmentCost(h - c, 0), c);
+      if (v >= 0) s.template relax<H>(v, g + search::segmentCost(0, (v - c) / s.stride()), c);
+      from = c;
+    }
+  }
+
+  // Recording only: a cell a jump passed over, reported once per search.
+  template <class S>
+  void mark(S& s, int32_t p) {
+    uint32_t& stamp = stamps_[static_cast<size_t>(p)];
+    if (stamp == stampedSearch_) return;
+    stamp = stampedSearch_;
+    s.scanned(p);
+  }
+
+  BitLines rows_, cols_;          // free cells of the padded grid, by row and by column
+  std::vector<uint32_t> stamps_;  // = search id where a recorded jump scanned the cell
+  uint32_t stampedSearch_ = 0;    // the search the stamps belong to
+  int32_t goal_ = -1;
+  int goalX_ = 0, goalY_ = 0;
+};
+
+// A search needs the padded grid and the bit lines of the grid it is given;
+// rebuilding them for every reset() would cost more than most searches, so
+// they are rebuilt only when the grid's content differs from what they hold
+// (a copy of its blocked bits, kept in step with cellsChanged()).
+class JpsPlanner final : public search::BestFirstPlanner<JpsPolicy> {
+  using Base = search::BestFirstPlanner<JpsPolicy>;
+
+ public:
+  JpsPlanner() : Base("jps") {}
+
+  void reset(const Problem& problem) override {
+    if (problem.grid != nullptr && holds(*problem.grid)) return Planner::reset(problem);
+    Base::reset(problem);
+    built_ = problem.grid->blockedBits();
+  }
+
+  void cellsChanged(std::span<const Cell> cells) override {
+    const Grid* g = problem_.grid;
+    if (g == nullptr) return;
+    const bool resized = g->width() != width() || g->height() != height();
+    Base::cellsChanged(cells);
+    if (resized) {
+      built_ = g->blockedBits();
+      return;
+    }
+    for (Cell c : cells)
+      if (c >= 0 && c < g->cellCount()) built_[static_cast<size_t>(c)] = g->blockedBits()[static_cast<size_t>(c)];
+  }
+
+ protected:
+  void startSearch() override {
+    const Grid* g = problem_.grid;
+    const bool resized = g != nullptr && (g->width() != width() || g->height() != height());
+    Base::startSearch();
+    if (resized) built_ = g->blockedBits();
+  }
+
+ private:
+  bool holds(const Grid& g) const {
+    const std::vector<uint8_t>& bits = g.blockedBits();
+    return g.width() == width() && g.height() == height() && bits.size() == built_.size() &&
+           std::memcmp(bits.data(), built_.data(), bits.size()) == 0;
+  }
+
+  std::vector<uint8_t> built_;  // the blocked bits the padded grid and the bit lines were built from
+};
+
+}  // namespace
+
+PlannerInfo describeJps() {
+  using K = StepKind;
+  PlannerInfo info;
+  info.id = "jps";
+  info.name = "Jump Point Search";
+  info.optimality = Optimality::Optimal;
+  info.capabilities = kCapJumps | kCapEightOnly;
+  info.summary = "A* over jump points: prunes symmetric paths, scans rows and columns 64 cells per word";
+  PseudoCodeBuilder b("JPS");
+  b.line("procedure JPS(start, goal)")
+      .line("  g(start) <- 0; OPEN <- {start}", {K::SearchStarted})
+      .line("  while OPEN is not empty")
+      .line("    s <- OPEN.pop()   // smallest f = g + h")
+      .line("    if s = goal: return path joining the jump points", {K::PathFound})
+      .line("    CLOSED <- CLOSED + {s}", {K::Expanded})
+      .line("    for each direction d in prune(parent(s), s)")
+      .line("      j <- jump(s, d)")
+      .line("      if j exists and g(s) + dist(s, j) < g(j)")
+      .line("        g(j) <- g(s) + dist(s, j); parent(j) <- s; OPEN.insert(j)", {K::Generated})
+      .line("  return no path", {K::NoPath})
+      .line("")
+      .line("function prune(p, s)   // d = direction from p to s; all 8 at the start")
+      .line("  straight d: d, and for each side t: if t free and t - d blocked (forced): t, d + t")
+      .line("  diagonal d: d and its two straight parts (no corner cutting: nothing forced)")
+      .line("")
+      .line("function jump(s, d)")
+      .line("  repeat")
+      .line("    if the move s -> s + d is not legal: return none")
+      .line("    s <- s + d   // passed over: scanned", {K::Scanned})
+      .line("    if s = goal or (d straight and s has a forced neighbour): return s")
+      .line("    if d diagonal and (jump(s, horizontal(d)) or jump(s, vertical(d))): return s")
+      .line("  // straight jumps test 63 cells at once on bit rows / bit columns")
+      .agentLoop("path <- JPS(agent, goal)");
+  info.pseudo = std::move(b).build();
+  info.make = [] { return std::make_unique<JpsPlanner>(); };
+  return info;
+}
+
+}  // namespace replan
