@@ -216,8 +216,8 @@ struct JpsPolicy {
 
 // A search needs the padded grid and the bit lines of the grid it is given;
 // rebuilding them for every reset() would cost more than most searches, so
-// they are rebuilt only when the grid's content differs from what they hold
-// (a copy of its blocked bits, kept in step with cellsChanged()).
+// reset() keeps them when the padded copy already holds the grid's content
+// (cellsChanged() keeps both in step).
 class JpsPlanner final : public search::BestFirstPlanner<JpsPolicy> {
   using Base = search::BestFirstPlanner<JpsPolicy>;
 
@@ -227,38 +227,34 @@ class JpsPlanner final : public search::BestFirstPlanner<JpsPolicy> {
   void reset(const Problem& problem) override {
     if (problem.grid != nullptr && holds(*problem.grid)) return Planner::reset(problem);
     Base::reset(problem);
-    built_ = problem.grid->blockedBits();
-  }
-
-  void cellsChanged(std::span<const Cell> cells) override {
-    const Grid* g = problem_.grid;
-    if (g == nullptr) return;
-    const bool resized = g->width() != width() || g->height() != height();
-    Base::cellsChanged(cells);
-    if (resized) {
-      built_ = g->blockedBits();
-      return;
-    }
-    for (Cell c : cells)
-      if (c >= 0 && c < g->cellCount()) built_[static_cast<size_t>(c)] = g->blockedBits()[static_cast<size_t>(c)];
-  }
-
- protected:
-  void startSearch() override {
-    const Grid* g = problem_.grid;
-    const bool resized = g != nullptr && (g->width() != width() || g->height() != height());
-    Base::startSearch();
-    if (resized) built_ = g->blockedBits();
   }
 
  private:
   bool holds(const Grid& g) const {
-    const std::vector<uint8_t>& bits = g.blockedBits();
-    return g.width() == width() && g.height() == height() && bits.size() == built_.size() &&
-           std::memcmp(bits.data(), built_.data(), bits.size()) == 0;
+    if (g.width() != width() || g.height() != height()) return false;
+    const uint8_t* blocked = g.blockedBits().data();
+    const uint8_t* fr = freeCells();
+    for (int y = 0; y < height(); ++y) {
+      const uint8_t* row = blocked + static_cast<size_t>(y) * static_cast<size_t>(width());
+      const uint8_t* copy = fr + padded(0, y);
+      // Blocked and free are 0/1 and must disagree; 16 cells per step.
+      using Block = uint8_t __attribute__((vector_size(16)));
+      Block differ{};
+      int x = 0;
+      for (; x + 16 <= width(); x += 16) {
+        Block a, b;
+        std::memcpy(&a, row + x, 16);
+        std::memcpy(&b, copy + x, 16);
+        differ |= a ^ b ^ 1;
+      }
+      unsigned rest = 0;
+      for (; x < width(); ++x) rest |= (row[x] ^ copy[x]) ^ 1u;
+      uint64_t halves[2];
+      std::memcpy(halves, &differ, 16);
+      if (rest | halves[0] | halves[1]) return false;
+    }
+    return true;
   }
-
-  std::vector<uint8_t> built_;  // the blocked bits the padded grid and the bit lines were built from
 };
 
 }  // namespace
