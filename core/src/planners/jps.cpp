@@ -7,8 +7,10 @@
 //
 // Without corner cutting, forced neighbours arise only on straight moves: a
 // side cell that is free where the side cell one step back is blocked. A
-// diagonal jump has none of its own; it stops at a cell from which one of
-// its two straight parts reaches a jump point, testing both at every step.
+// diagonal jump has none of its own; a cell from which one of its two
+// straight parts reaches a jump point is one, testing both at every step.
+// Such intermediate jump points are expanded on the spot rather than opened
+// (Harabor & Grastien 2014), so the diagonal goes on past them.
 // Straight scans test 63 cells per word on bit rows (horizontal) and on a
 // transposed copy, bit columns (vertical), kept in sync by cellsChanged().
 //
@@ -275,9 +277,9 @@ PlannerInfo describeJps() {
       .line("    if s = goal: return path joining the jump points", {K::PathFound})
       .line("    CLOSED <- CLOSED + {s}", {K::Expanded})
       .line("    for each direction d in prune(parent(s), s)")
-      .line("      j <- jump(s, d)")
-      .line("      if j exists and g(s) + dist(s, j) < g(j)")
-      .line("        g(j) <- g(s) + dist(s, j); parent(j) <- s; OPEN.insert(j)", {K::Generated})
+      .line("      for each jump point j that jump(s, d) reaches from r (s, or a cell on its diagonal)")
+      .line("        if g(r) + dist(r, j) < g(j)")
+      .line("          g(j) <- g(r) + dist(r, j); parent(j) <- r; OPEN.insert(j)", {K::Generated})
       .line("  return no path", {K::NoPath})
       .line("")
       .line("function prune(p, s)   // d = direction from p to s; all 8 at the start")
@@ -286,11 +288,14 @@ PlannerInfo describeJps() {
       .line("")
       .line("function jump(s, d)")
       .line("  repeat")
-      .line("    if the move s -> s + d is not legal: return none")
-      .line("    s <- s + d   // passed over: scanned", {K::Scanned})
-      .line("    if s = goal or (d straight and s has a forced neighbour): return s")
-      .line("    if d diagonal and (jump(s, horizontal(d)) or jump(s, vertical(d))): return s")
-      .line("  // straight jumps test 63 cells at once on bit rows / bit columns")
+      .line("    if the move s -> s + d is not legal (no corner cutting): stop")
+      .line("    s <- s + d   // passed over", {K::Scanned})
+      .line("    if s = goal or (d straight and s has a forced neighbour): report s; stop")
+      .line("    if d diagonal and jump(s, horizontal(d)), jump(s, vertical(d)) reach jump points J:")
+      .line("      if s is open or has g as good: report s; stop")
+      .line("      g(s), parent(s) <- via this diagonal   // expanded on the spot, never on OPEN")
+      .line("      report J from s; go on from s")
+      .line("  // straight jumps test 63 cells per word of bit rows / bit columns")
       .agentLoop("path <- JPS(agent, goal)");
   info.pseudo = std::move(b).build();
   info.make = [] { return std::make_unique<JpsPlanner>(); };
