@@ -46,12 +46,10 @@ struct JpsPolicy {
     rows_.reset(h, w);
     cols_.reset(w, h);
     const uint8_t* fr = s.freeCells();
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        if (fr[y * w + x]) {
-          rows_.set(y, x, true);
-          cols_.set(x, y, true);
-        }
+    for (int y = 0; y < h; ++y) {
+      rows_.fillLine(y, fr + y * w, w);
+      cols_.fillAcross(y, fr + y * w, w);
+    }
     stamps_.clear();  // another layout: allocated again when a recorded jump needs it
   }
 

@@ -8,6 +8,7 @@
 #include <bit>
 #include <climits>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace replan::search {
@@ -38,6 +39,26 @@ class BitLines {
     uint64_t& w = bits_[static_cast<size_t>(line) * static_cast<size_t>(words_) + (b >> 6)];
     const uint64_t m = uint64_t{1} << (b & 63);
     w = free ? (w | m) : (w & ~m);
+  }
+  // Builders on freshly reset lines, from bytes 1 = free / 0 = blocked:
+  // all of one line, 8 cells per multiply ...
+  void fillLine(int line, const uint8_t* free, int length) {
+    uint64_t* w = bits_.data() + static_cast<size_t>(line) * static_cast<size_t>(words_) + 1;  // position 0
+    int x = 0;
+    for (; x + 8 <= length; x += 8) {
+      uint64_t bytes;
+      std::memcpy(&bytes, free + x, 8);
+      // Byte i (0 or 1) lands on bit i of the top byte.
+      w[x >> 6] |= ((bytes * 0x0102040810204080u) >> 56) << (x & 63);
+    }
+    for (; x < length; ++x) w[x >> 6] |= uint64_t{free[x]} << (x & 63);
+  }
+  // ... and position pos of lines 0 .. count - 1 (a row of the transposed grid).
+  void fillAcross(int pos, const uint8_t* free, int count) {
+    const unsigned b = static_cast<unsigned>(pos + 64);
+    uint64_t* w = bits_.data() + (b >> 6);
+    for (int line = 0; line < count; ++line)
+      w[static_cast<size_t>(line) * static_cast<size_t>(words_)] |= uint64_t{free[line]} << (b & 63);
   }
   bool free(int line, int pos) const {
     const unsigned b = static_cast<unsigned>(pos + 64);
