@@ -28,11 +28,10 @@ class BitLines {
  public:
   // count lines of length cells each, all blocked.
   void reset(int count, int length) {
-    count_ = count;
     // A leading pad word (positions -64..-1) and two trailing ones, so every
     // window a scan reads stays inside its own line.
     words_ = (length + 63) / 64 + 3;
-    bits_.assign(static_cast<size_t>(count_) * static_cast<size_t>(words_), 0);
+    bits_.assign(static_cast<size_t>(count) * static_cast<size_t>(words_), 0);
   }
   void set(int line, int pos, bool free) {
     const unsigned b = static_cast<unsigned>(pos + 64);
@@ -60,11 +59,6 @@ class BitLines {
     for (int line = 0; line < count; ++line)
       w[static_cast<size_t>(line) * static_cast<size_t>(words_)] |= uint64_t{free[line]} << (b & 63);
   }
-  bool free(int line, int pos) const {
-    const unsigned b = static_cast<unsigned>(pos + 64);
-    return (bits_[static_cast<size_t>(line) * static_cast<size_t>(words_) + (b >> 6)] >> (b & 63)) & 1u;
-  }
-
   // Scans line from `from` (exclusive) towards larger positions while the
   // lines beside it (line - 1, line + 1) are compared one step back: a cell
   // has a forced neighbour where a side cell is free and the side cell
@@ -105,8 +99,6 @@ class BitLines {
     }
   }
 
-  friend bool operator==(const BitLines&, const BitLines&) = default;
-
  private:
   static constexpr uint64_t kLow63 = ~uint64_t{0} >> 1;
 
@@ -121,7 +113,7 @@ class BitLines {
     return (w[0] >> sh) | ((w[1] << 1) << (63 - sh));
   }
 
-  int count_ = 0, words_ = 0;
+  int words_ = 0;
   std::vector<uint64_t> bits_;
 };
 
