@@ -10,6 +10,8 @@
 #include <string>
 
 #include "replan/render/draw.h"
+#include "replan/render/plan_line.h"
+#include "replan/registry.h"
 
 namespace replan::render {
 namespace {
@@ -23,6 +25,40 @@ ImU32 mixColor(ImU32 base, ImU32 over, float t) {
 }
 
 ImVec2 snap(ImVec2 p) { return {std::floor(p.x + 0.5f), std::floor(p.y + 0.5f)}; }
+
+// What a cell's flags show, one colour each; the strongest wins: marked,
+// inconsistent, open, closed (the backward search's with kReverse), scanned.
+enum CellState : uint8_t {
+  kStateNone,
+  kStateScanned,
+  kStateClosed,
+  kStateOpen,
+  kStateClosedBackward,
+  kStateOpenBackward,
+  kStateInconsistent,
+  kStateMarked,
+  kStateCount
+};
+constexpr uint8_t kStateFlagMask = kOpen | kClosed | kInconsistent | kOnPath | kScanned | kReverse | kMarked;
+
+constexpr uint8_t stateOfFlags(unsigned f) {
+  if (f & kMarked) return kStateMarked;
+  if (f & kInconsistent) return kStateInconsistent;
+  const bool back = (f & kReverse) != 0;
+  if (f & kOpen) return back ? kStateOpenBackward : kStateOpen;
+  if (f & kClosed) return back ? kStateClosedBackward : kStateClosed;
+  if (f & kScanned) return kStateScanned;
+  return kStateNone;
+}
+
+// stateOfFlags for every flag byte (the mask keeps the index below 128).
+struct StateTable {
+  uint8_t of[kStateFlagMask + 1] = {};
+  constexpr StateTable() {
+    for (unsigned f = 0; f <= kStateFlagMask; ++f) of[f] = stateOfFlags(f);
+  }
+};
+constexpr StateTable kStateTable;
 
 // The planner's per-cell state is only meaningful on a grid of the same shape.
 bool plannerMatches(const GridScene& s) {
@@ -82,6 +118,7 @@ GridRenderer& GridRenderer::operator=(GridRenderer&& o) noexcept {
     colors_ = std::move(o.colors_);
     uploaded_ = std::move(o.uploaded_);
     flags_ = std::move(o.flags_);
+    marked_ = std::move(o.marked_);
     colorKey_ = o.colorKey_;
     uploads_ = o.uploads_;
     o.colorKey_ = {};
@@ -111,31 +148,43 @@ void GridRenderer::recolor(const GridScene& scene, const Theme& th, bool dim, bo
   colors_.resize(static_cast<size_t>(n));
   flags_.resize(usePlanner ? static_cast<size_t>(n) : 0);  // allCellFlags writes every cell
   if (usePlanner) scene.planner->allCellFlags(flags_);
-  // colour = table[blocked | known << 1 | flag state << 2], flag state 0 none,
-  // 1 closed, 2 open, 3 inconsistent (the strongest wins): a branch-free loop
-  // over a million cells.
-  ImU32 table[16];
-  const ImU32 byState[4] = {th.freeCell, th.closed, th.open, th.inconsistent};
-  for (int fs = 0; fs < 4; ++fs) {
+  // colour = table[blocked | known << 1 | CellState << 2] (kStateTable maps
+  // the flags to the strongest state): a branch-free loop over a million cells.
+  ImU32 byState[kStateCount];
+  byState[kStateNone] = th.freeCell;
+  byState[kStateScanned] = th.scanned;
+  byState[kStateClosed] = th.closed;
+  byState[kStateOpen] = th.open;
+  byState[kStateClosedBackward] = th.closedBackward;
+  byState[kStateOpenBackward] = th.openBackward;
+  byState[kStateInconsistent] = th.inconsistent;
+  byState[kStateMarked] = th.marked;
+  ImU32 table[4 * kStateCount];
+  for (int fs = 0; fs < kStateCount; ++fs) {
     table[fs << 2 | 0] = fs ? mixColor(byState[fs], th.unknownFree, 0.4f) : th.unknownFree;
-    table[fs << 2 | 2] = byState[fs];
     table[fs << 2 | 1] = th.unknownBlocked;
+    table[fs << 2 | 2] = byState[fs];
     table[fs << 2 | 3] = th.blockedCell;
   }
-  uint8_t stateOf[8];
-  for (int f = 0; f < 8; ++f) stateOf[f] = (f & kInconsistent) ? 3 : (f & kOpen) ? 2 : (f & kClosed) ? 1 : 0;
+  const uint8_t* stateOf = kStateTable.of;
   const uint8_t* blockedBits = world.blockedBits().data();
   const uint8_t* beliefBits = dim && beliefOk ? scene.belief->blockedBits().data() : nullptr;
   const uint8_t* sensedBits = dim && mask ? scene.sensedMask.data() : nullptr;
   const uint8_t* flagBits = usePlanner ? flags_.data() : nullptr;
+  unsigned anyFlags = 0;
   for (Cell c = 0; c < n; ++c) {
     const size_t i = static_cast<size_t>(c);
     const unsigned blocked = blockedBits[i] != 0;
     unsigned known = sensedBits ? sensedBits[i] != 0 : 1;
     if (beliefBits) known &= static_cast<unsigned>((beliefBits[i] != 0) == (blocked != 0));
-    const unsigned state = flagBits ? stateOf[flagBits[i] & 7] : 0;
-    colors_[i] = table[blocked | known << 1 | state << 2];
+    const unsigned f = flagBits ? flagBits[i] : 0;
+    anyFlags |= f;
+    colors_[i] = table[blocked | known << 1 | static_cast<unsigned>(stateOf[f & kStateFlagMask]) << 2];
   }
+  marked_.clear();
+  if (anyFlags & kMarked)  // usually one cell (the meeting cell): found in a second pass, not in the loop above
+    for (Cell c = 0; c < n; ++c)
+      if (flagBits[static_cast<size_t>(c)] & kMarked) marked_.push_back(c);
   if (tintUpdated)
     for (Cell c : scene.updated)
       if (c >= 0 && c < n) colors_[static_cast<size_t>(c)] = mixColor(colors_[static_cast<size_t>(c)], th.updated, 0.6f);
@@ -205,7 +254,8 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
   // style draws the same colours: a big grid then costs nothing per frame.
   const ColorKey key{scene.revision, scene.world, scene.belief, usePlanner ? scene.planner : nullptr,
                      w, h, dim, tintUpdated, th.freeCell, th.blockedCell, th.unknownFree, th.unknownBlocked,
-                     th.open, th.closed, th.inconsistent, th.updated};
+                     th.open, th.closed, th.inconsistent, th.updated, th.openBackward, th.closedBackward,
+                     th.scanned, th.marked};
   if (scene.revision == 0 || !(key == colorKey_) || colors_.size() != static_cast<size_t>(n)) {
     colorKey_ = key;
     recolor(scene, th, dim, beliefOk, mask, usePlanner, tintUpdated);
@@ -243,8 +293,20 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
   const bool numbers = usePlanner && st.showCellText && cs >= st.minTextCellPx;
   if (st.showTrail)
     addCellPolyline(dl, xf, world, scene.trail, th.trail, numbers ? 2.0f : std::clamp(cs * 0.10f, 1.0f, 4.0f));
-  if (st.showPlan)
-    addCellPolyline(dl, xf, world, scene.plan, th.path, numbers ? 3.0f : std::clamp(cs * 0.16f, 1.5f, 6.0f));
+  if (st.showPlan && scene.plan.size() >= 2) {
+    // Straight segments of jump and any-angle paths show as lines, not as
+    // the staircase the agent walks (unregistered planners: checked too).
+    const PlannerInfo* info = usePlanner ? describe(*scene.planner) : nullptr;
+    const bool segments = usePlanner && (!info || info->has(kCapAnyAngle) || info->has(kCapJumps));
+    const float t = numbers ? 3.0f : std::clamp(cs * 0.16f, 1.5f, 6.0f);
+    if (segments) {
+      const std::vector<Cell> path = scene.planner->path();
+      const std::vector<Cell> line = planPolyline(w, scene.plan, path);
+      addCellPolyline(dl, xf, world, line, th.path, t);
+    } else {
+      addCellPolyline(dl, xf, world, scene.plan, th.path, t);
+    }
+  }
 
   // --- per-cell numbers (f top, g middle, h bottom; rhs under g) ------------------
   if (anyVisible && numbers) {
@@ -315,6 +377,15 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
                   th.updated, 0.0f, ImDrawFlags_None, t);
     }
   }
+  // Marked cells (the meeting cell) are filled with theme.marked; while
+  // cells are too small to find one, a few of them also get a ring.
+  if (usePlanner && anyVisible && cs < st.minGridLinePx && !marked_.empty() && marked_.size() <= kMaxMarkedRings)
+    for (Cell c : marked_) {
+      const ImVec2 p = xf.cellCenter(world.point(c));
+      const float r = std::max(cs * 1.5f, 5.0f);
+      dl->AddCircle(p, r + 1.0f, th.background, 24, 3.5f);
+      dl->AddCircle(p, r, th.marked, 24, 2.0f);
+    }
   if (scene.start && world.inBounds(*scene.start)) addMarker(dl, xf, *scene.start, th.start, "S", st);
   if (scene.goal && world.inBounds(*scene.goal)) addMarker(dl, xf, *scene.goal, th.goal, "G", st);
   if (scene.agent && world.inBounds(*scene.agent)) {

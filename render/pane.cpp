@@ -88,28 +88,51 @@ PaneResult drawPane(ImDrawList* dl, const Rect& pane, const GridScene& scene, co
   return out;
 }
 
-ImVec2 drawLegend(ImDrawList* dl, ImVec2 topLeft, float maxWidth, const DrawStyle& st, bool withRhs) {
-  const Theme& th = st.theme;
-  ImFont* font = uiFontOf(st);
-  enum class Kind { Fill, Line, Outline, Circle, Text };
-  struct Entry {
-    Kind kind;
-    ImU32 col;
-    const char* label;
-  };
-  std::vector<Entry> entries = {
+void LegendKeys::add(const PlannerInfo& info) {
+  rhs = rhs || info.has(kCapHasRhs);
+  backward = backward || info.has(kCapBidirectional);
+  jumps = jumps || info.has(kCapJumps);
+}
+
+void LegendKeys::add(const Planner* planner) {
+  if (!planner) return;
+  if (const PlannerInfo* info = describe(*planner)) add(*info);
+  else rhs = rhs || planner->hasRhs();
+}
+
+std::vector<LegendEntry> legendEntries(const Theme& th, const LegendKeys& keys) {
+  using Kind = LegendEntry::Kind;
+  std::vector<LegendEntry> entries = {
       {Kind::Fill, th.freeCell, "free"},      {Kind::Fill, th.blockedCell, "blocked"},
-      {Kind::Fill, th.unknownFree, "not sensed"}, {Kind::Fill, th.open, "open"},
-      {Kind::Fill, th.closed, "closed"},
+      {Kind::Fill, th.unknownFree, "not sensed"}, {Kind::Fill, th.open, keys.backward ? "forward open" : "open"},
+      {Kind::Fill, th.closed, keys.backward ? "forward closed" : "closed"},
   };
-  if (withRhs) entries.push_back({Kind::Fill, th.inconsistent, "inconsistent"});
+  if (keys.backward) {
+    entries.push_back({Kind::Fill, th.openBackward, "backward open"});
+    entries.push_back({Kind::Fill, th.closedBackward, "backward closed"});
+    entries.push_back({Kind::Fill, th.marked, "meeting cell"});
+  }
+  if (keys.jumps) {
+    entries.push_back({Kind::Fill, th.scanned, "scanned by a jump"});
+    if (!keys.backward) entries.push_back({Kind::Fill, th.marked, "jump point"});
+  }
+  if (keys.rhs) entries.push_back({Kind::Fill, th.inconsistent, "inconsistent"});
   entries.push_back({Kind::Line, th.path, "plan"});
   entries.push_back({Kind::Line, th.trail, "trail"});
   entries.push_back({Kind::Fill, th.start, "start"});
   entries.push_back({Kind::Fill, th.goal, "goal"});
   entries.push_back({Kind::Circle, th.agent, "agent"});
   entries.push_back({Kind::Outline, th.updated, "changed"});
-  entries.push_back({Kind::Text, th.text, withRhs ? "cell: f / g / rhs / h" : "cell: f / g / h"});
+  entries.push_back({Kind::Text, th.text, keys.rhs ? "cell: f / g / rhs / h" : "cell: f / g / h"});
+  return entries;
+}
+
+ImVec2 drawLegend(ImDrawList* dl, ImVec2 topLeft, float maxWidth, const DrawStyle& st, const LegendKeys& keys) {
+  const Theme& th = st.theme;
+  ImFont* font = uiFontOf(st);
+  using Kind = LegendEntry::Kind;
+  using Entry = LegendEntry;
+  const std::vector<Entry> entries = legendEntries(th, keys);
 
   const float pad = 6.0f, sw = std::floor(st.uiFontSize * 0.9f), gap = 14.0f;
   const float rowH = std::ceil(st.uiFontSize * 1.25f + 4.0f);
@@ -160,15 +183,15 @@ ImVec2 drawLegend(ImDrawList* dl, ImVec2 topLeft, float maxWidth, const DrawStyl
 std::vector<PaneResult> drawFrame(ImDrawList* dl, const Rect& area, std::span<const PaneInput> panes,
                                   const DrawStyle& st, bool legend) {
   if (st.fillBackground) dl->AddRectFilled(area.min, area.max, st.theme.background);
-  bool withRhs = false;
+  LegendKeys keys;
   for (const PaneInput& p : panes)
-    if (p.scene && p.scene->planner && p.scene->planner->hasRhs()) withRhs = true;
+    if (p.scene) keys.add(p.scene->planner);
   Rect panesArea = area;
   if (legend) {
-    const ImVec2 ls = drawLegend(nullptr, area.min, area.width(), st, withRhs);
+    const ImVec2 ls = drawLegend(nullptr, area.min, area.width(), st, keys);
     if (ls.y <= area.height() * 0.4f) {  // in a small image the grid matters more than its key
       const ImVec2 at{area.min.x, area.max.y - ls.y};
-      drawLegend(dl, at, area.width(), st, withRhs);
+      drawLegend(dl, at, area.width(), st, keys);
       panesArea.max.y = at.y;
     }
   }

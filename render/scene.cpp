@@ -25,6 +25,26 @@ std::string formatValue(double v) {
   return buf;
 }
 
+std::string describeFlags(const Planner& planner, uint8_t flags) { return describeFlags(describe(planner), flags); }
+
+std::string describeFlags(const PlannerInfo* info, uint8_t flags) {
+  std::string s;
+  auto add = [&](const char* word) {
+    if (!s.empty()) s += ' ';
+    s += word;
+  };
+  const bool back = (flags & kReverse) != 0;
+  if (flags & kOpen) add(back ? "backward open" : "open");
+  if (flags & kClosed) add(back ? "backward closed" : "closed");
+  if (flags & kInconsistent) add("inconsistent");
+  if (flags & kScanned) add("scanned by a jump");
+  if (flags & kMarked) {
+    add(info && info->has(kCapBidirectional) ? "meeting cell" : info && info->has(kCapJumps) ? "jump point" : "marked");
+  }
+  if (flags & kOnPath) add("on-path");
+  return s;
+}
+
 std::string describeCell(const GridScene& scene, Point p) {
   std::string s = "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")";
   if (!scene.world || !scene.world->inBounds(p)) return s;
@@ -42,10 +62,8 @@ std::string describeCell(const GridScene& scene, Point p) {
     s += " rhs=" + formatValue(v.rhs);
     if (v.flags & kOpen) s += " key=[" + formatValue(v.key.k1) + ";" + formatValue(v.key.k2) + "]";
   }
-  if (v.flags & kOpen) s += " open";
-  if (v.flags & kClosed) s += " closed";
-  if (v.flags & kInconsistent) s += " inconsistent";
-  if (v.flags & kOnPath) s += " on-path";
+  const std::string flags = describeFlags(*scene.planner, v.flags);
+  if (!flags.empty()) s += " " + flags;
   return s;
 }
 

@@ -40,6 +40,10 @@ Theme Theme::dark() {
   t.open = mix(t.freeCell, kSkyBlue, 0.62f);
   t.closed = mix(t.freeCell, kOrange, 0.55f);
   t.inconsistent = mix(t.freeCell, kReddishPurple, 0.75f);
+  t.openBackward = mix(t.freeCell, kBluishGreen, 0.62f);
+  t.closedBackward = mix(t.freeCell, kVermillion, 0.62f);
+  t.scanned = mix(t.freeCell, kOrange, 0.2f);
+  t.marked = IM_COL32(0xFF, 0x4D, 0xD2, 0xFF);
   t.path = kYellow;
   t.trail = IM_COL32(0xFF, 0xFF, 0xFF, 0xC0);
   t.start = kBluishGreen;
@@ -67,6 +71,10 @@ Theme Theme::light() {
   t.open = mix(t.freeCell, kSkyBlue, 0.55f);
   t.closed = mix(t.freeCell, kOrange, 0.55f);
   t.inconsistent = mix(t.freeCell, kReddishPurple, 0.70f);
+  t.openBackward = mix(t.freeCell, kBluishGreen, 0.55f);
+  t.closedBackward = mix(t.freeCell, kVermillion, 0.6f);
+  t.scanned = mix(t.freeCell, kOrange, 0.2f);
+  t.marked = IM_COL32(0xC8, 0x00, 0x8C, 0xFF);
   t.path = kBlue;
   t.trail = IM_COL32(0x00, 0x00, 0x00, 0xC0);
   t.start = kBluishGreen;

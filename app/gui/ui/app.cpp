@@ -599,12 +599,12 @@ void App::writePanesPng(const std::string& path) {
   const render::DrawStyle style = drawStyle();
   render::Rect area = panesArea_;
   if (area.width() < 16 || area.height() < 16) area = {{0, 0}, {800, 600}};
-  bool withRhs = false;
-  for (const auto& p : panes_)
-    if (p->run.planner() && p->run.planner()->hasRhs()) withRhs = true;
+  render::LegendKeys legendKeys;
+  for (const auto& p : panes_)  // the selected planners, also before a run starts
+    if (const PlannerInfo* info = p->run.info()) legendKeys.add(*info);
   const float pad = 6.0f;
   const int w = std::max(64, static_cast<int>(area.width() + 2 * pad));
-  const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), static_cast<float>(w) - 2 * pad, style, withRhs).y;
+  const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), static_cast<float>(w) - 2 * pad, style, legendKeys).y;
   const int h = std::max(64, static_cast<int>(area.height() + legendH + 3 * pad));
   while (captureRenderers_.size() < panes_.size()) captureRenderers_.push_back(std::make_unique<render::GridRenderer>());
   std::vector<render::Rect> rects;
@@ -622,7 +622,7 @@ void App::writePanesPng(const std::string& path) {
                            {rects[i].max.x + shift.x, rects[i].max.y + shift.y}};
       render::drawPane(dl, r, scene, view_, *captureRenderers_[i], style);
     }
-    render::drawLegend(dl, ImVec2(pad, area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style, withRhs);
+    render::drawLegend(dl, ImVec2(pad, area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style, legendKeys);
   });
   writePngFile(path, rgba, w, h);
 }

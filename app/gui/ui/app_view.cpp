@@ -98,11 +98,11 @@ void App::drawGridWindow(const render::Rect& area) {
   const float pad = 6.0f;
   const float statusH = ImGui::GetTextLineHeightWithSpacing() + 4.0f;
   const float tableH = paneCount() > 1 ? ImGui::GetTextLineHeightWithSpacing() * (paneCount() + 1.6f) + 8.0f : 0.0f;
-  bool withRhs = false;
-  for (const auto& p : panes_)
-    if (p->run.planner() && p->run.planner()->hasRhs()) withRhs = true;
+  render::LegendKeys legendKeys;
+  for (const auto& p : panes_)  // the selected planners, also before a run starts
+    if (const PlannerInfo* info = p->run.info()) legendKeys.add(*info);
   const float legendW = area.width() - 2 * pad;
-  const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), legendW, style, withRhs).y;
+  const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), legendW, style, legendKeys).y;
   const render::Rect panesArea{{area.min.x + pad, area.min.y + pad},
                                {area.max.x - pad, area.max.y - statusH - tableH - legendH - 2 * pad}};
   panesArea_ = panesArea;
@@ -137,7 +137,7 @@ void App::drawGridWindow(const render::Rect& area) {
   }
 
   float y = panesArea.max.y + pad;
-  render::drawLegend(dl, ImVec2(area.min.x + pad, y), legendW, style, withRhs);
+  render::drawLegend(dl, ImVec2(area.min.x + pad, y), legendW, style, legendKeys);
   y += legendH + pad;
   if (paneCount() > 1) {
     ImGui::SetCursorScreenPos(ImVec2(area.min.x + pad, y));
@@ -255,11 +255,7 @@ void App::drawTooltip(const Pane& p, Point cell) {
       if (v.flags & kOpen) ImGui::Text("key = [%s; %s]", fmt(v.key.k1).c_str(), fmt(v.key.k2).c_str());
       else ImGui::TextDisabled("key: not in the queue");
     }
-    std::string flags;
-    if (v.flags & kOpen) flags += "open ";
-    if (v.flags & kClosed) flags += "closed ";
-    if (v.flags & kInconsistent) flags += "inconsistent ";
-    if (v.flags & kOnPath) flags += "on path ";
+    const std::string flags = render::describeFlags(*planner, v.flags);
     if (!flags.empty()) ImGui::TextDisabled("%s", flags.c_str());
   }
   ImGui::EndTooltip();

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "replan/registry.h"
 #include "replan/render/fonts.h"
 #include "replan/render/scene.h"
 #include "replan/render/theme.h"
@@ -63,6 +64,10 @@ class GridRenderer {
 
   // The per-cell colours of the last drawGrid (RGBA, row-major), for tests.
   const std::vector<uint32_t>& cellColors() const { return colors_; }
+  // The cells the planner marks (kMarked) as of the last recolour, for tests.
+  const std::vector<Cell>& markedCells() const { return marked_; }
+  // At most this many marked cells get a ring on a zoomed-out grid.
+  static constexpr size_t kMaxMarkedRings = 16;
   // How many times the texture was (partly) re-sent; unchanged frames send nothing.
   uint64_t uploads() const { return uploads_; }
   void releaseTexture();  // frees the GL texture now (a context must be current)
@@ -77,7 +82,7 @@ class GridRenderer {
     int w = 0, h = 0;
     bool dim = false, tintUpdated = false;
     ImU32 freeCell = 0, blockedCell = 0, unknownFree = 0, unknownBlocked = 0, open = 0, closed = 0, inconsistent = 0,
-          updated = 0;
+          updated = 0, openBackward = 0, closedBackward = 0, scanned = 0, marked = 0;
     friend bool operator==(const ColorKey&, const ColorKey&) = default;
   };
   void recolor(const GridScene& scene, const Theme& theme, bool dim, bool beliefOk, bool mask, bool usePlanner,
@@ -89,6 +94,7 @@ class GridRenderer {
   std::vector<uint32_t> colors_;
   std::vector<uint32_t> uploaded_;
   std::vector<uint8_t> flags_;  // the planner's cell flags, scratch for recolor
+  std::vector<Cell> marked_;    // cells with kMarked, found by recolor
   ColorKey colorKey_;
   uint64_t uploads_ = 0;
 };
@@ -105,10 +111,31 @@ float paneTitleHeight(const DrawStyle& style);
 PaneResult drawPane(ImDrawList* dl, const Rect& pane, const GridScene& scene, const ViewState& view,
                     GridRenderer& renderer, const DrawStyle& style);
 
-// The colour key, entries flowing left to right and wrapping at `maxWidth`;
-// `withRhs` adds the inconsistent entry and rhs to the cell-number key.
+// Which planner-specific entries the legend shows: what the planners on
+// screen can produce, from their descriptors' capabilities.
+struct LegendKeys {
+  bool rhs = false;       // kCapHasRhs: inconsistent, rhs in the cell-number key
+  bool backward = false;  // kCapBidirectional: backward open / closed, meeting cell
+  bool jumps = false;     // kCapJumps: scanned by a jump, jump point
+  void add(const PlannerInfo& info);
+  // describe(planner)'s capabilities; an unregistered planner adds hasRhs() only.
+  // nullptr adds nothing.
+  void add(const Planner* planner);
+  friend bool operator==(const LegendKeys&, const LegendKeys&) = default;
+};
+
+struct LegendEntry {
+  enum class Kind { Fill, Line, Outline, Circle, Text };
+  Kind kind;
+  ImU32 col;
+  const char* label;
+};
+// The legend's entries in order, for a theme and the keys.
+std::vector<LegendEntry> legendEntries(const Theme& theme, const LegendKeys& keys);
+
+// The colour key, entries flowing left to right and wrapping at `maxWidth`.
 // Returns its size; draws nothing (only measures) when dl is null.
-ImVec2 drawLegend(ImDrawList* dl, ImVec2 topLeft, float maxWidth, const DrawStyle& style, bool withRhs);
+ImVec2 drawLegend(ImDrawList* dl, ImVec2 topLeft, float maxWidth, const DrawStyle& style, const LegendKeys& keys);
 
 // One pane of a frame: what drawFrame draws into each pane rectangle.
 struct PaneInput {

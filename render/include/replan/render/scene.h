@@ -9,6 +9,7 @@
 
 #include "replan/grid.h"
 #include "replan/planner.h"
+#include "replan/registry.h"
 
 namespace replan::render {
 
@@ -53,6 +54,13 @@ uint64_t nextSceneRevision();
 // Formats a planner value the way cells and tooltips print it:
 // "inf" for infinity, integers without decimals, otherwise one decimal.
 std::string formatValue(double v);
+
+// A cell's flags in words, space-separated, e.g. "open", "backward closed
+// scanned by a jump", "meeting cell" (kMarked: "meeting cell" for a
+// bidirectional planner, "jump point" for a jump planner, else "marked").
+std::string describeFlags(const Planner& planner, uint8_t flags);
+// The same for a descriptor (nullptr: an unregistered planner).
+std::string describeFlags(const PlannerInfo* info, uint8_t flags);
 
 // One line describing a cell for a hover tooltip, e.g.
 // "(3,4) g=2 h=5 f=7 rhs=2 key=[7;2] open".

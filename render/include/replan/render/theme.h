@@ -1,5 +1,7 @@
 // Colour themes for the grid view. Open / closed / path / inconsistent use the
 // Okabe-Ito palette (distinguishable with the common colour-vision deficiencies).
+// A bidirectional search's backward frontier keeps the forward pair's logic,
+// cool for open and warm for closed, in other hues (bluish green, vermillion).
 #pragma once
 
 #include <imgui.h>
@@ -23,6 +25,10 @@ struct Theme {
   ImU32 open;          // in the open list / priority queue
   ImU32 closed;        // expanded in the current search
   ImU32 inconsistent;  // g != rhs (LPA*, D* Lite)
+  ImU32 openBackward;    // in the backward search's open list (bidirectional planners)
+  ImU32 closedBackward;  // expanded by the backward search
+  ImU32 scanned;         // passed over by a jump without being generated (JPS): a light tint
+  ImU32 marked;          // highlighted cell: the meeting cell, a jump point
   ImU32 path;          // current plan (polyline and cell tint)
   ImU32 trail;         // where the agent has been
   ImU32 start;
