@@ -87,7 +87,9 @@ bool App::allDone() const {
 }
 
 void App::startRuns() {
-  for (auto& p : panes_) p->run.start(doc_.grid, doc_.start, doc_.goal);
+  for (auto& p : panes_)
+    if (!p->run.start(doc_.grid, doc_.start, doc_.goal))
+      setMessage("cannot start " + p->run.displayName() + ": " + p->run.error());
   summaryShownForRun_ = false;
   showSummary_ = false;
   stepCredit_ = 0.0;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -23,6 +24,33 @@ void fixedWindow(const char* name, const render::Rect& r) {
   ImGui::Begin(name, nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+}
+
+std::string optimalityText(const PlannerInfo& info) {
+  switch (info.optimality) {
+    case Optimality::Optimal: return "optimal: always a shortest path";
+    case Optimality::Bounded: {
+      std::string bound = info.optimalityBound;
+      for (const ParamSpec& p : info.params)
+        if (p.id == info.optimalityBound) bound = p.name;
+      return "bounded: at most " + bound + " x the shortest path";
+    }
+    case Optimality::None: return "not optimal: valid paths, no bound on their length";
+  }
+  return "";
+}
+
+// A planner's descriptor as a tooltip: summary, optimality, and why it is
+// disabled on this grid.
+void plannerTooltip(const PlannerInfo& info, Connectivity grid) {
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
+  ImGui::TextUnformatted(info.name.c_str());
+  if (!info.summary.empty()) ImGui::TextUnformatted(info.summary.c_str());
+  ImGui::TextDisabled("%s", optimalityText(info).c_str());
+  if (!info.supports(grid)) ImGui::TextUnformatted("Needs 8-connected grids: set Moves to 8 to use it.");
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
 }
 
 const char* heuristicLabel(std::optional<Heuristic> h) {
@@ -160,14 +188,22 @@ void App::drawPlannerSection() {
     ImGui::PushID(i);
     RunController& run = pane(i);
     const std::string label = paneCount() == 1 ? "Planner" : "Pane " + std::to_string(i + 1);
-    if (ImGui::BeginCombo(label.c_str(), run.displayName().c_str())) {
+    const bool comboOpen = ImGui::BeginCombo(label.c_str(), run.displayName().c_str());
+    if (!comboOpen && ImGui::IsItemHovered())
+      if (const PlannerInfo* info = run.info()) plannerTooltip(*info, doc_.grid.connectivity());
+    if (comboOpen) {
       PlannerKind lastKind = PlannerKind::Static;
       for (size_t k = 0; k < registry.size(); ++k) {
         const PlannerInfo& info = registry[k];
         if (k == 0 || info.kind != lastKind)
           ImGui::TextDisabled(info.kind == PlannerKind::Static ? "classic" : "dynamic (the paper)");
         lastKind = info.kind;
-        if (ImGui::Selectable(info.name.c_str(), info.id == run.config().plannerId)) setPanePlanner(i, info.id);
+        // A planner that cannot run on this grid is shown, disabled, with the reason.
+        const bool usable = info.supports(doc_.grid.connectivity());
+        if (ImGui::Selectable(info.name.c_str(), info.id == run.config().plannerId,
+                              usable ? ImGuiSelectableFlags_None : ImGuiSelectableFlags_Disabled))
+          setPanePlanner(i, info.id);
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) plannerTooltip(info, doc_.grid.connectivity());
       }
       ImGui::EndCombo();
     }
@@ -177,14 +213,20 @@ void App::drawPlannerSection() {
         const std::string pl = spec.name + "##" + spec.id;
         bool changed = false;
         if (spec.integer) {
-          int v = static_cast<int>(c.param(spec));
-          if (ImGui::InputInt(pl.c_str(), &v, 1, 10)) {
-            c.setParam(spec.id, std::clamp(static_cast<double>(v), spec.min, spec.max));
+          // 64-bit: a work bound goes up to 1e12. Step buttons only where a
+          // step of one means something (a lookahead, not ten million expansions).
+          const long long lo = std::llround(spec.min), hi = std::llround(spec.max);
+          long long v = std::llround(c.param(spec));
+          const long long one = 1, ten = 10;
+          const bool small = hi - lo <= 1'000'000;
+          if (ImGui::InputScalar(pl.c_str(), ImGuiDataType_S64, &v, small ? &one : nullptr, small ? &ten : nullptr,
+                                 "%lld")) {
+            c.setParam(spec.id, static_cast<double>(std::clamp(v, lo, hi)));
             changed = true;
           }
         } else {
           double v = c.param(spec);
-          if (ImGui::InputDouble(pl.c_str(), &v)) {
+          if (ImGui::InputDouble(pl.c_str(), &v, 0.1, 1.0, "%.2f")) {
             c.setParam(spec.id, std::clamp(v, spec.min, spec.max));
             changed = true;
           }

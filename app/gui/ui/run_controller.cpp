@@ -54,8 +54,11 @@ std::string RunController::displayName() const {
 bool RunController::start(const Grid& world, Point start, Point goal) {
   stop();
   try {
-    planner_ = makePlanner(config_.plannerId);
-    if (!planner_) throw std::invalid_argument("unknown planner '" + config_.plannerId + "'");
+    const PlannerInfo* described = info();
+    if (!described) throw std::invalid_argument("unknown planner '" + config_.plannerId + "'");
+    if (!described->supports(world.connectivity()))
+      throw std::invalid_argument("needs 8-connected grids (set Moves to 8)");
+    planner_ = described->make();
     planner_->setRecordEvents(true);
     nav_ = std::make_unique<Navigator>(world, start, goal, *planner_, config_.searchOptions(),
                                        config_.navigatorOptions());
@@ -163,6 +166,10 @@ void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
                     static_cast<unsigned long long>(r.expanded), static_cast<unsigned long long>(r.searches));
     else if (nav_->phase() == NavPhase::Unreachable)
       std::snprintf(buf, sizeof buf, "the goal is unreachable: %llu moves made", static_cast<unsigned long long>(r.moves));
+    else if (planner_->status() == Status::WorkBound)
+      std::snprintf(buf, sizeof buf, "gave up: the search hit its work bound (max expansions %llu) after %llu moves",
+                    static_cast<unsigned long long>(config_.searchOptions().maxExpansions),
+                    static_cast<unsigned long long>(r.moves));
     else
       std::snprintf(buf, sizeof buf, "gave up after %llu moves", static_cast<unsigned long long>(r.moves));
     note(buf);
