@@ -85,7 +85,8 @@ int cmdBench(int argc, char** argv) {
     config.search = studySearchOptionsOf(args);
     config.planners = splitList(args.str("planners"));
     if (config.planners.empty()) throw ArgError("--planners: give at least one planner id");
-    for (const std::string& id : config.planners) plannerById(id);  // ArgError listing valid ids
+    for (const std::string& id : config.planners)  // ArgError listing valid ids, or for the wrong connectivity
+      requireConnectivity(plannerById(id), config.connectivity);
     const std::string format = args.choice("format", {"md", "tsv"});
     PlotSize plotSize{};
     if (args.has("plot")) plotSize = parsePlotSize(args.str("plot-size"));

@@ -27,13 +27,16 @@ int cmdNavigate(int argc, char** argv) {
       "Output: TSV on stdout, a header and one row:\n"
       "  planner  reached  moves  cost  expanded  searches  millis\n"
       "reached: yes (the agent stands on the goal), unreachable (the planner proved the goal cannot be\n"
-      "reached from where the agent is, given what it knows), no (gave up after the move bound).\n"
+      "reached from where the agent is, given what it knows), no (stopped at the move bound), gave up (a\n"
+      "search spent its work bound --max-expansions; also said on stderr).\n"
       "cost: trajectory length in the true world (%.6f); expanded: all expansions over all searches;\n"
       "searches: the first search plus every replan/repair; millis: wall time inside the planner.\n"
-      "Exit code: 0 when the run finished (whatever reached says), 2 bad arguments, map, or start/goal.");
+      "Exit code: 0 when the run finished (whatever reached says), 2 bad arguments, map, or start/goal, or a\n"
+      "planner that needs the other connectivity.");
   return runCommand(args, argc, argv, [&] {
     const PlannerInfo& info = plannerById(args.str("planner"));
     const Connectivity connectivity = connectivityOf(args);
+    requireConnectivity(info, connectivity);
     const SearchOptions search = searchOptionsOf(args, info);
     NavigatorOptions options;
     options.sensorRadius = static_cast<int>(args.integer("sensor", 1, Grid::kMaxSide));
@@ -45,7 +48,13 @@ int cmdNavigate(int argc, char** argv) {
     std::unique_ptr<Planner> planner = info.make();
     Navigator navigator(world, start, goal, *planner, search, options);  // invalid_argument: exit 2
     const NavigationResult r = navigator.run();
-    const char* reached = r.reached ? "yes" : r.unreachable ? "unreachable" : "no";
+    const bool workBound = navigator.phase() == NavPhase::GaveUp && planner->status() == Status::WorkBound;
+    const char* reached = r.reached ? "yes" : r.unreachable ? "unreachable" : workBound ? "gave up" : "no";
+    if (workBound)
+      std::fprintf(stderr,
+                   "replan-cli navigate: gave up: %s spent its work bound (--max-expansions %llu) after %llu moves\n",
+                   info.id.c_str(), static_cast<unsigned long long>(search.maxExpansions),
+                   static_cast<unsigned long long>(r.moves));
     std::printf("planner\treached\tmoves\tcost\texpanded\tsearches\tmillis\n");
     std::printf("%s\t%s\t%llu\t%.6f\t%llu\t%llu\t%.3f\n", info.id.c_str(), reached,
                 static_cast<unsigned long long>(r.moves), r.cost, static_cast<unsigned long long>(r.expanded),

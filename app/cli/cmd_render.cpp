@@ -102,7 +102,10 @@ int run(const Args& args) {
   const std::vector<std::string> ids = splitIds(args.str("planner"));
   if (ids.size() > 4) throw ArgError("--planner: at most 4 planners side by side");
   std::vector<const PlannerInfo*> infos;
-  for (const std::string& id : ids) infos.push_back(&plannerById(id));
+  for (const std::string& id : ids) {
+    infos.push_back(&plannerById(id));
+    requireConnectivity(*infos.back(), conn);
+  }
   int width = 0, height = 0;
   sizeOf(args, width, height);
   const uint64_t every = static_cast<uint64_t>(args.integer("every", 1, 1'000'000'000));

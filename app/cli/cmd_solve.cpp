@@ -23,12 +23,15 @@ int cmdSolve(int argc, char** argv) {
       "Output: TSV on stdout with the header\n"
       "  id  planner  expanded  generated  cost  micros\n"
       "and one row per query in file order: id counts from 0, cost is the found path's length (%.6f) or 'inf'\n"
-      "when the planner found none (no path, or a lookahead-limited search that stopped early), micros is\n"
-      "the wall time of that one search (reset + run). Dynamic planners do one static search each.\n"
-      "Exit code: 0 success, 2 bad arguments or a bad map/scen file (file:line: reason on stderr).");
+      "when the planner found none (no path, a lookahead-limited search that stopped early, or a search that\n"
+      "spent its work bound --max-expansions and gave up), micros is the wall time of that one search\n"
+      "(reset + run). Dynamic planners do one static search each.\n"
+      "Exit code: 0 success, 2 bad arguments (also a planner that needs the other connectivity) or a bad\n"
+      "map/scen file (file:line: reason on stderr).");
   return runCommand(args, argc, argv, [&] {
     const PlannerInfo& info = plannerById(args.str("planner"));
     const Connectivity connectivity = connectivityOf(args);
+    requireConnectivity(info, connectivity);
     const SearchOptions options = searchOptionsOf(args, info);
     const Grid grid = loadMap(args.str("map"), connectivity);
     const std::vector<ScenarioEntry> entries = loadScenario(args.str("scen"), &grid);
@@ -45,7 +48,7 @@ int cmdSolve(int argc, char** argv) {
       const Status status = planner->run();
       const auto t1 = std::chrono::steady_clock::now();
       const long long micros = std::chrono::duration_cast<std::chrono::microseconds>(t1 - t0).count();
-      char cost[64] = "inf";
+      char cost[64] = "inf";  // also for Status::WorkBound
       if (status == Status::Found) std::snprintf(cost, sizeof cost, "%.6f", planner->pathCost());
       std::printf("%zu\t%s\t%llu\t%llu\t%s\t%lld\n", i, info.id.c_str(),
                   static_cast<unsigned long long>(planner->stats().expanded),

@@ -101,4 +101,9 @@ const PlannerInfo& plannerById(const std::string& id) {
   throw ArgError("unknown planner '" + id + "' (known: " + ids + ")");
 }
 
+void requireConnectivity(const PlannerInfo& planner, Connectivity connectivity) {
+  if (!planner.supports(connectivity))
+    throw ArgError(planner.id + " needs 8-connected grids (--connectivity 8)");
+}
+
 }  // namespace replan::cli

@@ -31,4 +31,8 @@ SearchOptions studySearchOptionsOf(const Args& args);
 // The registry entry for an id; ArgError listing the valid ids otherwise.
 const PlannerInfo& plannerById(const std::string& id);
 
+// ArgError unless the planner runs on grids of that connectivity, e.g.
+// "jps needs 8-connected grids (--connectivity 8)".
+void requireConnectivity(const PlannerInfo& planner, Connectivity connectivity);
+
 }  // namespace replan::cli
