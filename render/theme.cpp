@@ -41,7 +41,7 @@ Theme Theme::dark() {
   t.closed = mix(t.freeCell, kOrange, 0.55f);
   t.inconsistent = mix(t.freeCell, kReddishPurple, 0.75f);
   t.openBackward = mix(t.freeCell, kBluishGreen, 0.62f);
-  t.closedBackward = mix(t.freeCell, kVermillion, 0.62f);
+  t.closedBackward = mix(t.freeCell, kReddishPurple, 0.45f);
   t.scanned = mix(t.freeCell, kOrange, 0.2f);
   t.marked = IM_COL32(0xFF, 0x4D, 0xD2, 0xFF);
   t.path = kYellow;
@@ -72,7 +72,7 @@ Theme Theme::light() {
   t.closed = mix(t.freeCell, kOrange, 0.55f);
   t.inconsistent = mix(t.freeCell, kReddishPurple, 0.70f);
   t.openBackward = mix(t.freeCell, kBluishGreen, 0.55f);
-  t.closedBackward = mix(t.freeCell, kVermillion, 0.6f);
+  t.closedBackward = mix(t.freeCell, kReddishPurple, 0.5f);
   t.scanned = mix(t.freeCell, kOrange, 0.2f);
   t.marked = IM_COL32(0xC8, 0x00, 0x8C, 0xFF);
   t.path = kBlue;

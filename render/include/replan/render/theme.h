@@ -1,7 +1,8 @@
 // Colour themes for the grid view. Open / closed / path / inconsistent use the
 // Okabe-Ito palette (distinguishable with the common colour-vision deficiencies).
-// A bidirectional search's backward frontier keeps the forward pair's logic,
-// cool for open and warm for closed, in other hues (bluish green, vermillion).
+// A bidirectional search's backward frontier: bluish green open, light reddish
+// purple closed (paler than inconsistent, which no bidirectional planner
+// shows; not vermillion, so the goal marker stays visible on its closed cells).
 #pragma once
 
 #include <imgui.h>
