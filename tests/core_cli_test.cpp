@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -286,6 +287,89 @@ TEST_CASE("cli: navigate says unreachable when the goal is walled off") {
   const auto rows = lines(r.out);
   REQUIRE(rows.size() == 2);
   CHECK(split(rows[1]).at(1) == "unreachable");
+}
+
+TEST_CASE("cli: a planner runs on the connectivities its descriptor supports and is refused on the others") {
+  // Once an 8-connected-only planner (kCapEightOnly) is registered this also
+  // covers the refusal; until then every planner must be accepted on both.
+  const fs::path map = writeScratch("conn.map", "type octile\nheight 5\nwidth 7\nmap\n.......\n..@@...\n.......\n"
+                                                "...@...\n.......\n");
+  const fs::path scen = writeScratch("conn.scen", "version 1\n0\tconn.map\t7\t5\t0\t0\t6\t4\t7.65685425\n"
+                                                  "0\tconn.map\t7\t5\t6\t0\t0\t4\t7.65685425\n");
+  const fs::path out = scratch() / "conn_frames";
+  int accepted = 0, refused = 0;
+  for (const auto& p : replan::plannerRegistry()) {
+    for (const char* conn : {"4", "8"}) {
+      const bool ok = p.supports(std::string(conn) == "4" ? replan::Connectivity::Four : replan::Connectivity::Eight);
+      const std::vector<std::vector<std::string>> commands = {
+          {"solve", "--map", map.string(), "--scen", scen.string(), "--planner", p.id, "--connectivity", conn},
+          {"navigate", "--map", map.string(), "--start", "0,0", "--goal", "6,4", "--planner", p.id, "--connectivity",
+           conn},
+          {"render", "--map", map.string(), "--start", "0,0", "--goal", "6,4", "--planner", p.id, "--connectivity",
+           conn, "--max-frames", "1", "--size", "96x96", "--out", out.string()},
+          {"bench", "--planners", p.id, "--connectivity", conn, "--sizes", "5", "--seeds", "1", "--format", "tsv"},
+      };
+      // Accepted runs of render and bench are the render and bench tests' business.
+      for (const auto& args : commands) {
+        if (ok && (args.front() == "render" || args.front() == "bench")) continue;
+        const Run r = cli(args);
+        INFO(p.id << " " << args.front() << " --connectivity " << conn << ": " << r.err);
+        if (ok) {
+          CHECK(r.code == 0);
+          CHECK_FALSE(r.out.empty());
+          ++accepted;
+        } else {
+          CHECK(r.code == 2);
+          CHECK(r.out.empty());
+          CHECK_THAT(r.err, Catch::Contains(p.id + " needs 8-connected grids (--connectivity 8)"));
+          ++refused;
+        }
+      }
+      if (ok) {  // solve's rows: every query answered
+        const Run r = cli(commands.front());
+        const auto rows = lines(r.out);
+        REQUIRE(rows.size() == 3);
+        for (size_t i = 1; i < rows.size(); ++i) CHECK(split(rows[i]).at(1) == p.id);
+      }
+    }
+  }
+  int eightOnly = 0;
+  for (const auto& p : replan::plannerRegistry()) eightOnly += !p.supports(replan::Connectivity::Four);
+  CHECK(refused == eightOnly * 4);
+  CHECK(accepted == (static_cast<int>(replan::plannerRegistry().size()) * 2 - eightOnly) * 2);
+}
+
+TEST_CASE("cli: a search that spends its work bound: solve says inf, navigate says gave up") {
+  // The help says so for every planner; the runs apply to the planners with a
+  // max-expansions parameter (IDA*), on a serpentine no single expansion solves.
+  const Run solveHelp = cli({"solve", "--help"});
+  CHECK_THAT(solveHelp.out, Catch::Contains("work bound --max-expansions"));
+  CHECK_THAT(solveHelp.out, Catch::Contains("'inf'"));
+  const Run navHelp = cli({"navigate", "--help"});
+  CHECK_THAT(navHelp.out, Catch::Contains("gave up (a\nsearch spent its work bound --max-expansions"));
+  const fs::path map = writeScratch("snake.map", "type octile\nheight 5\nwidth 7\nmap\n.......\n######.\n"
+                                                 ".......\n.######\n.......\n");
+  const fs::path scen = writeScratch("snake.scen", "version 1\n0\tsnake.map\t7\t5\t0\t0\t6\t4\t22\n");
+  for (const auto& p : replan::plannerRegistry()) {
+    const bool bounded = std::any_of(p.params.begin(), p.params.end(),
+                                     [](const replan::ParamSpec& s) { return s.id == "max-expansions"; });
+    if (!bounded) continue;
+    const Run solve = cli({"solve", "--map", map.string(), "--scen", scen.string(), "--planner", p.id,
+                           "--max-expansions", "1"});
+    INFO(p.id << ": " << solve.err);
+    REQUIRE(solve.code == 0);
+    const auto rows = lines(solve.out);
+    REQUIRE(rows.size() == 2);
+    CHECK(split(rows[1]).at(4) == "inf");
+    const Run nav = cli({"navigate", "--map", map.string(), "--start", "0,0", "--goal", "6,4", "--planner", p.id,
+                         "--known", "--max-expansions", "1"});
+    INFO(nav.err);
+    REQUIRE(nav.code == 0);
+    const auto navRows = lines(nav.out);
+    REQUIRE(navRows.size() == 2);
+    CHECK(split(navRows[1]).at(1) == "gave up");
+    CHECK_THAT(nav.err, Catch::Contains("gave up: " + p.id + " spent its work bound (--max-expansions 1)"));
+  }
 }
 
 TEST_CASE("cli: no command or an unknown one is exit 2") {

@@ -161,6 +161,31 @@ TEST_CASE("the run controller narrates expansions in words and highlights the st
   REQUIRE(broken.error().find("unknown planner") != std::string::npos);
 }
 
+TEST_CASE("the run controller refuses a planner that does not support the grid's connectivity") {
+  for (const Connectivity conn : {Connectivity::Four, Connectivity::Eight}) {
+    const Grid g(6, 3, conn);
+    for (const PlannerInfo& info : plannerRegistry()) {
+      INFO(info.id << (conn == Connectivity::Four ? ", 4-connected" : ", 8-connected"));
+      RunConfig c;
+      c.plannerId = info.id;
+      RunController run(c);
+      const bool started = run.start(g, {0, 0}, {5, 2});
+      REQUIRE(started == info.supports(conn));
+      if (started) {
+        for (int i = 0; i < 1000 && !run.done(); ++i) run.step(Granularity::Move);
+        CHECK(run.navigator()->phase() == NavPhase::Reached);
+      } else {
+        CHECK(run.failed());
+        CHECK_FALSE(run.active());
+        CHECK(run.statusText() == "error");
+        CHECK(run.error() == "needs 8-connected grids (set Moves to 8)");
+        REQUIRE_FALSE(run.log().empty());
+        CHECK(run.log().back() == "cannot start " + info.name + ": needs 8-connected grids (set Moves to 8)");
+      }
+    }
+  }
+}
+
 TEST_CASE("a benchmark .scen next to a map gives the first start/goal and is never overwritten") {
   const fs::path file = scratch("bench.map");
   {

@@ -12,6 +12,7 @@
 
 #include "gui_harness.h"
 #include "png.h"
+#include "replan/registry.h"
 #include "replan/render/theme.h"
 
 using namespace replan;
@@ -328,6 +329,33 @@ TEST_CASE("hovering a cell shows a tooltip with its values") {
   ImGuiWindow* tip = ImGui::FindWindowByName("##Tooltip_00");
   REQUIRE(tip);
   REQUIRE(tip->Active);
+}
+
+TEST_CASE("on a 4-connected grid a planner that needs 8 moves does not run: an error in the pane, no crash") {
+  Harness h;
+  for (const PlannerInfo& info : plannerRegistry()) {
+    INFO(info.id);
+    emptyGrid(h, 12, 8, {1, 1}, {10, 6}, Connectivity::Four);
+    h.app().setPanePlanner(0, info.id);  // as settings or --planner would, past the disabled combo entry
+    h.moveTo(h.cellCenter({0, 7}));
+    h.key(key::Space);
+    h.frames(3);
+    if (info.supports(Connectivity::Four)) {
+      CHECK(h.app().pane(0).active());
+      CHECK_FALSE(h.app().pane(0).failed());
+    } else {
+      CHECK_FALSE(h.app().pane(0).active());
+      CHECK_FALSE(h.app().playing());
+      CHECK(h.app().paneScene(0).status == "error: needs 8-connected grids (set Moves to 8)");
+      CHECK_THAT(h.app().message(), Catch::Contains("cannot start " + info.name + ": needs 8-connected grids"));
+      h.app().setConnectivity(Connectivity::Eight);  // the remedy the message names
+      h.key(key::Space);
+      h.frames(2);
+      CHECK(h.app().pane(0).active());
+      CHECK_FALSE(h.app().pane(0).failed());
+    }
+    h.key('R');
+  }
 }
 
 TEST_CASE("recording writes one PNG per step into the chosen folder") {
