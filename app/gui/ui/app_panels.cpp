@@ -192,18 +192,18 @@ void App::drawPlannerSection() {
     if (!comboOpen && ImGui::IsItemHovered())
       if (const PlannerInfo* info = run.info()) plannerTooltip(*info, doc_.grid.connectivity());
     if (comboOpen) {
-      PlannerKind lastKind = PlannerKind::Static;
-      for (size_t k = 0; k < registry.size(); ++k) {
-        const PlannerInfo& info = registry[k];
-        if (k == 0 || info.kind != lastKind)
-          ImGui::TextDisabled(info.kind == PlannerKind::Static ? "classic" : "dynamic (the paper)");
-        lastKind = info.kind;
-        // A planner that cannot run on this grid is shown, disabled, with the reason.
-        const bool usable = info.supports(doc_.grid.connectivity());
-        if (ImGui::Selectable(info.name.c_str(), info.id == run.config().plannerId,
-                              usable ? ImGuiSelectableFlags_None : ImGuiSelectableFlags_Disabled))
-          setPanePlanner(i, info.id);
-        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) plannerTooltip(info, doc_.grid.connectivity());
+      // Grouped by kind, in registry order within each group.
+      for (const PlannerKind kind : {PlannerKind::Static, PlannerKind::Dynamic}) {
+        ImGui::TextDisabled(kind == PlannerKind::Static ? "classic" : "dynamic (the paper)");
+        for (const PlannerInfo& info : registry) {
+          if (info.kind != kind) continue;
+          // A planner that cannot run on this grid is shown, disabled, with the reason.
+          const bool usable = info.supports(doc_.grid.connectivity());
+          if (ImGui::Selectable(info.name.c_str(), info.id == run.config().plannerId,
+                                usable ? ImGuiSelectableFlags_None : ImGuiSelectableFlags_Disabled))
+            setPanePlanner(i, info.id);
+          if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) plannerTooltip(info, doc_.grid.connectivity());
+        }
       }
       ImGui::EndCombo();
     }
