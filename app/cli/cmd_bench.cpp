@@ -54,7 +54,8 @@ int cmdBench(int argc, char** argv) {
                         : NavigatorOptions::Replan::EveryChange;
     config.search = studySearchOptionsOf(args);
     config.planners = args.list("planners");
-    for (const std::string& id : config.planners) plannerById(id);  // ArgError listing valid ids
+    for (const std::string& id : config.planners)  // ArgError listing valid ids, or for the wrong connectivity
+      requireConnectivity(plannerById(id), config.connectivity);
     const std::string format = args.choice("format", {"md", "tsv"});
     PlotSize plotSize{};
     if (args.has("plot")) {
