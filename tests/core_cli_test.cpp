@@ -355,8 +355,8 @@ TEST_CASE("cli: a search that spends its work bound: solve says inf, navigate sa
   CHECK_THAT(solveHelp.out, Catch::Contains("'inf'"));
   const Run navHelp = cli({"navigate", "--help"});
   CHECK_THAT(navHelp.out, Catch::Contains("gave up (a\nsearch spent its work bound --max-expansions"));
-  const fs::path map = writeScratch("snake.map", "type octile\nheight 5\nwidth 7\nmap\n.......\n######.\n"
-                                                 ".......\n.######\n.......\n");
+  const fs::path map = writeScratch("snake.map", "type octile\nheight 5\nwidth 7\nmap\n.......\n@@@@@@.\n"
+                                                 ".......\n.@@@@@@\n.......\n");
   const fs::path scen = writeScratch("snake.scen", "version 1\n0\tsnake.map\t7\t5\t0\t0\t6\t4\t22\n");
   for (const auto& p : replan::plannerRegistry()) {
     const bool bounded = std::any_of(p.params.begin(), p.params.end(),
