@@ -40,3 +40,9 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE
 if(TEST gui_smoke)
   set_tests_properties(gui_smoke PROPERTIES COST 11)
 endif()
+
+# Every replan-cli command in README.md's code blocks runs as written.
+if(TARGET replan-cli)
+  add_test(NAME readme_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(readme_commands PROPERTIES TIMEOUT 600 LABELS readme COST 20)
+endif()

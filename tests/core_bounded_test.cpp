@@ -15,6 +15,7 @@
 
 #include "oracle.h"
 #include "replan/generators.h"
+#include "replan/memory_stats.h"
 #include "replan/grid_geometry.h"
 #include "replan/navigator.h"
 #include "replan/registry.h"
@@ -290,7 +291,8 @@ TEST_CASE("grids over the size limit are refused", "[bounded][limits]") {
 // A fresh planner at the limit allocates gigabytes, and faulting those pages
 // in costs seconds each here. With mmap off and trimming off, malloc keeps
 // freed memory for the next planner, which makes the test ~5x cheaper; the
-// budget is measured in allocated bytes (mallinfo2), not resident pages.
+// budget is measured in allocated bytes (mallinfo2, plus the engines' arrays
+// mapped straight from the kernel: engineMappedBytes), not resident pages.
 TEST_CASE("every planner finishes at the size limit within the memory budget", "[bounded][limits]") {
   ::mallopt(M_MMAP_MAX, 0);
   ::mallopt(M_TRIM_THRESHOLD, -1);
@@ -302,7 +304,7 @@ TEST_CASE("every planner finishes at the size limit within the memory budget", "
   known.knownWorld = true;
   for (const PlannerInfo& info : plannerRegistry()) {
     INFO(info.id);
-    const size_t before = ::mallinfo2().uordblks;
+    const size_t before = ::mallinfo2().uordblks + engineMappedBytes();
     auto planner = makePlanner(info.id);
     uint64_t steps = 0;
 
@@ -316,7 +318,8 @@ TEST_CASE("every planner finishes at the size limit within the memory budget", "
     CHECK(planner->path().front() == g.index(0, 0));
     CHECK(planner->path().back() == g.index(1, 1));
 
-    const double bytesPerCell = (static_cast<double>(::mallinfo2().uordblks) - static_cast<double>(before)) / cells;
+    const double bytesPerCell =
+        (static_cast<double>(::mallinfo2().uordblks + engineMappedBytes()) - static_cast<double>(before)) / cells;
     if (!kSanitized) {  // the sanitizer's allocator does not report through mallinfo2
       INFO("allocated bytes per cell: " << bytesPerCell);
       CHECK(bytesPerCell > 1);  // the measurement sees the planner at all

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "fixed_cost.h"
+#include "prefault_allocator.h"
 #include "open_list.h"
 #include "legal_moves.h"
 #include "replan/planner.h"
@@ -614,7 +615,7 @@ class BestFirstPlanner : public Planner {
   int width_ = 0, height_ = 0, paddedWidth_ = 0;
   uint64_t rowMagic_ = 1;
   unsigned rowShift_ = 0;
-  std::vector<uint8_t> free_;  // 1 = free; padded with a blocked border
+  GridVector<uint8_t> free_;  // 1 = free; padded with a blocked border
   std::array<int32_t, 8> offset_{};
   std::array<FixedCost, 8> cost_{};
   std::array<uint8_t, 8> order_{};  // directions in the neighbour order
@@ -622,11 +623,11 @@ class BestFirstPlanner : public Planner {
   bool eight_ = true;
 
   // search state
-  std::vector<Node> nodes_;
+  GridVector<Node> nodes_;
   IndexedHeap heap_;
   FifoQueue fifo_;
   LifoStack lifo_;
-  std::vector<int32_t> parent_;  // kFarParents: the parent of every touched cell
+  GridVector<int32_t> parent_;  // kFarParents: the parent of every touched cell
   Policy policy_;
   uint32_t searchId_ = 0, sidTag_ = 0;
   uint32_t seq_ = 0;

@@ -5,6 +5,8 @@
 // so a straight jump tests 63 cells per step with a few word operations.
 #pragma once
 
+#include "engine/prefault_allocator.h"
+
 #include <bit>
 #include <climits>
 #include <cstdint>
@@ -114,7 +116,7 @@ class BitLines {
   }
 
   int words_ = 0;
-  std::vector<uint64_t> bits_;
+  search::GridVector<uint64_t> bits_;
 };
 
 }  // namespace replan::search
