@@ -3,7 +3,10 @@
 // a new planner is checked without editing this file.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "random_worlds.h"
 #include "replan/navigator.h"
@@ -129,4 +132,27 @@ TEST_CASE("the listing defaults name registered planners") {
   REQUIRE(findPlanner(demoPlanner().id) != nullptr);
   for (const std::string& id : defaultComparePlanners()) REQUIRE(findPlanner(id) != nullptr);
   for (const std::string& id : dynamicPlannerIds()) REQUIRE(findPlanner(id)->kind == PlannerKind::Dynamic);
+}
+
+// The clients read descriptors only: no source file of the GUI, the CLI or the
+// renderer names a planner id (benchmarks in app/bench name what they measure).
+TEST_CASE("no source in app/ or render/ names a planner id") {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(REPLAN_ASSETS_DIR).parent_path();
+  size_t files = 0;
+  for (const char* dir : {"app", "render"})
+    for (const auto& entry : fs::recursive_directory_iterator(root / dir)) {
+      const fs::path& p = entry.path();
+      if (!entry.is_regular_file() || (p.extension() != ".cpp" && p.extension() != ".h")) continue;
+      if (p.string().find("/app/bench/") != std::string::npos) continue;
+      std::ifstream in(p);
+      std::stringstream text;
+      text << in.rdbuf();
+      ++files;
+      for (const PlannerInfo& info : plannerRegistry()) {
+        INFO(p.string() << " names \"" << info.id << "\"");
+        REQUIRE(text.str().find("\"" + info.id + "\"") == std::string::npos);
+      }
+    }
+  REQUIRE(files > 20);
 }
