@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "fixed_cost.h"
+#include "padded_grid.h"
 #include "prefault_allocator.h"
 #include "open_list.h"
 #include "legal_moves.h"
@@ -139,7 +140,7 @@ class BestFirstPlanner : public Planner {
 
   CellView cellView(Cell c) const override {
     CellView v;
-    if (problem_.grid == nullptr || c < 0 || c >= width_ * height_) return v;
+    if (problem_.grid == nullptr || c < 0 || c >= grid_.width * grid_.height) return v;
     const int32_t p = toPadded(c);
     v.h = hValue(runtimeH(p));
     if (touched(p)) {
@@ -152,7 +153,7 @@ class BestFirstPlanner : public Planner {
   }
 
   uint8_t cellFlags(Cell c) const override {
-    if (problem_.grid == nullptr || c < 0 || c >= width_ * height_) return 0;
+    if (problem_.grid == nullptr || c < 0 || c >= grid_.width * grid_.height) return 0;
     const int32_t p = toPadded(c);
     uint8_t flags = touched(p) ? static_cast<uint8_t>(nodes_[static_cast<size_t>(p)].meta & kPublicFlags) : 0;
     if constexpr (kExtraFlags) flags |= policy_.extraFlags(*this, p);
@@ -160,31 +161,31 @@ class BestFirstPlanner : public Planner {
   }
 
   void allCellFlags(std::span<uint8_t> out) const override {
-    if (problem_.grid == nullptr || out.size() != static_cast<size_t>(width_) * static_cast<size_t>(height_))
+    if (problem_.grid == nullptr || out.size() != static_cast<size_t>(grid_.width) * static_cast<size_t>(grid_.height))
       return Planner::allCellFlags(out);
-    for (int y = 0; y < height_; ++y) {
+    for (int y = 0; y < grid_.height; ++y) {
       const Node* row = nodes_.data() + padded(0, y);
-      uint8_t* dst = out.data() + static_cast<size_t>(y) * static_cast<size_t>(width_);
-      for (int x = 0; x < width_; ++x) {
+      uint8_t* dst = out.data() + static_cast<size_t>(y) * static_cast<size_t>(grid_.width);
+      for (int x = 0; x < grid_.width; ++x) {
         const uint32_t meta = row[x].meta;
         dst[x] = (meta & ~0xFFu) == sidTag_ ? static_cast<uint8_t>(meta & kPublicFlags) : 0;
       }
       if constexpr (kExtraFlags)
-        for (int x = 0; x < width_; ++x) dst[x] |= policy_.extraFlags(*this, padded(x, y));
+        for (int x = 0; x < grid_.width; ++x) dst[x] |= policy_.extraFlags(*this, padded(x, y));
     }
   }
 
   void cellsChanged(std::span<const Cell> cells) override {
     if (problem_.grid == nullptr) return;
     const Grid& g = *problem_.grid;
-    if (g.width() != width_ || g.height() != height_) {
+    if (g.width() != grid_.width || g.height() != grid_.height) {
       resized(g);
       return;
     }
     for (Cell c : cells) {
-      if (c < 0 || c >= width_ * height_) continue;
+      if (c < 0 || c >= grid_.width * grid_.height) continue;
       const int32_t p = toPadded(c);
-      free_[static_cast<size_t>(p)] = g.blocked(c) ? 0 : 1;
+      grid_.free[static_cast<size_t>(p)] = g.blocked(c) ? 0 : 1;
       if constexpr (requires { policy_.onCellChanged(*this, p); }) policy_.onCellChanged(*this, p);
     }
   }
@@ -193,7 +194,7 @@ class BestFirstPlanner : public Planner {
   void startSearch() override {
     if (problem_.grid == nullptr) return;  // replan() before any reset(): stay Idle
     const Grid& grid = *problem_.grid;
-    if (grid.width() != width_ || grid.height() != height_) resized(grid);
+    if (grid.width() != grid_.width || grid.height() != grid_.height) resized(grid);
     ++stats_.searches;
     nextSearchId();
     heap_.clear();
@@ -217,7 +218,7 @@ class BestFirstPlanner : public Planner {
     startP_ = padded(s.x, s.y);
     goalP_ = padded(t.x, t.y);
     emit(EventType::SearchStarted, grid.index(s));
-    if (!free_[static_cast<size_t>(startP_)] || !free_[static_cast<size_t>(goalP_)]) {
+    if (!grid_.free[static_cast<size_t>(startP_)] || !grid_.free[static_cast<size_t>(goalP_)]) {
       fail();
       return;
     }
@@ -260,7 +261,7 @@ class BestFirstPlanner : public Planner {
   void forEachMove(int32_t p, F&& f) const {
     const unsigned legal = legalMoves(p);
     for (unsigned d = 0; d < 8; ++d)
-      if ((legal >> d) & 1u) f(p + offset_[d], cost_[d]);
+      if ((legal >> d) & 1u) f(p + grid_.offset[d], cost_[d]);
   }
 
   // The h a search uses for p: learned (RTAA*, LRTA*), the heuristic, or 0.
@@ -270,7 +271,7 @@ class BestFirstPlanner : public Planner {
     }
     if constexpr (kHeuristicPolicy) {
       const int y = rowOf(p);  // the loop's division; cellView tests check it this way
-      return fixedHeuristic(heuristic_, p - y * paddedWidth_ - goalX_, y - goalY_);
+      return fixedHeuristic(heuristic_, p - y * grid_.stride - goalX_, y - goalY_);
     }
     return 0;
   }
@@ -290,39 +291,39 @@ class BestFirstPlanner : public Planner {
       emit(EventType::HeuristicUpdated, toUser(p), gValue(nodes_[static_cast<size_t>(p)].g), hValue(h));
   }
 
-  Cell toUser(int32_t p) const { return (p / paddedWidth_ - 1) * width_ + (p % paddedWidth_ - 1); }
+  Cell toUser(int32_t p) const { return (p / grid_.stride - 1) * grid_.width + (p % grid_.stride - 1); }
 
  public:
   // --- for policies (padded cell indices) ----------------------------------
   // The padded copy of the grid: 1 = free, with a blocked border.
-  const uint8_t* freeCells() const { return free_.data(); }
-  int32_t stride() const { return paddedWidth_; }
-  int width() const { return width_; }
-  int height() const { return height_; }
-  int32_t offset(unsigned d) const { return offset_[d]; }
+  const uint8_t* freeCells() const { return grid_.free.data(); }
+  int32_t stride() const { return grid_.stride; }
+  int width() const { return grid_.width; }
+  int height() const { return grid_.height; }
+  int32_t offset(unsigned d) const { return grid_.offset[d]; }
   FixedCost moveCost(unsigned d) const { return cost_[d]; }
-  bool eightConnected() const { return eight_; }
+  bool eightConnected() const { return grid_.eight; }
   // Directions in SearchOptions::order (the first dirCount() of them).
   unsigned dirAt(unsigned i) const { return order_[i]; }
-  unsigned dirCount() const { return dirCount_; }
+  unsigned dirCount() const { return grid_.dirCount; }
   // Bit d set for every legal move out of p (no corner cutting).
   unsigned legalMoves(int32_t p) const {
-    const uint8_t* fr = free_.data() + p;
+    const uint8_t* fr = grid_.free.data() + p;
     unsigned mask = 0;
-    for (unsigned d = 0; d < dirCount_; ++d) mask |= unsigned(fr[offset_[d]]) << d;
-    return eight_ ? kLegalMoves8[mask] : mask;
+    for (unsigned d = 0; d < grid_.dirCount; ++d) mask |= unsigned(fr[grid_.offset[d]]) << d;
+    return grid_.eight ? kLegalMoves8[mask] : mask;
   }
   int32_t startCell() const { return startP_; }
   int32_t goalCell() const { return goalP_; }
-  int32_t padded(int x, int y) const { return (y + 1) * paddedWidth_ + (x + 1); }
+  int32_t padded(int x, int y) const { return (y + 1) * grid_.stride + (x + 1); }
   // p / stride() by multiply and shift (exact for p < 2^27, see prepareGrid).
-  int rowOf(int32_t p) const { return static_cast<int>((static_cast<uint64_t>(p) * rowMagic_) >> rowShift_); }
-  int columnOf(int32_t p) const { return p - rowOf(p) * paddedWidth_; }
+  int rowOf(int32_t p) const { return grid_.rowOf(p); }
+  int columnOf(int32_t p) const { return p - rowOf(p) * grid_.stride; }
   FixedCost gOf(int32_t p) const { return nodes_[static_cast<size_t>(p)].g; }
   bool closed(int32_t p) const { return touched(p) && (nodes_[static_cast<size_t>(p)].meta & kClosed); }
   int32_t parentOf(int32_t p) const {
     if constexpr (kFarParents) return parent_[static_cast<size_t>(p)];
-    else return p - offset_[nodes_[static_cast<size_t>(p)].parentDir()];
+    else return p - grid_.offset[nodes_[static_cast<size_t>(p)].parentDir()];
   }
   uint32_t searchId() const { return searchId_; }
   bool recording() const { return recordEvents_; }
@@ -350,14 +351,14 @@ class BestFirstPlanner : public Planner {
     const uint32_t was = fresh ? sidTag_ : meta;
     unsigned dir = 0;
     if constexpr (!kFarParents) {
-      while (dir < 8 && parent + offset_[dir] != q) ++dir;
+      while (dir < 8 && parent + grid_.offset[dir] != q) ++dir;
     }
     m.meta = (was & ~(uint32_t{7} << kDirShift) & ~uint32_t{kClosed}) | ((dir & 7u) << kDirShift) | kOpen;
     if constexpr (kFarParents) parent_[static_cast<size_t>(q)] = parent;
     FixedCost h = 0;
     if constexpr (kHeuristicPolicy) {
       const int y = rowOf(q);
-      h = hAt<H>(q, q - y * paddedWidth_, y);
+      h = hAt<H>(q, q - y * grid_.stride, y);
     }
     if constexpr (Policy::kFifo) fifo_.push(q);
     else if constexpr (kLifo) lifo_.push(q);
@@ -388,17 +389,8 @@ class BestFirstPlanner : public Planner {
   // Calls f.operator()<H>() with the search's heuristic as a constant.
   template <class F>
   void withHeuristic(F&& f) {
-    if constexpr (!kHeuristicPolicy) {
-      f.template operator()<Heuristic::Zero>();
-    } else {
-      switch (heuristic_) {
-        case Heuristic::Manhattan: f.template operator()<Heuristic::Manhattan>(); break;
-        case Heuristic::Octile: f.template operator()<Heuristic::Octile>(); break;
-        case Heuristic::Euclidean: f.template operator()<Heuristic::Euclidean>(); break;
-        case Heuristic::Chebyshev: f.template operator()<Heuristic::Chebyshev>(); break;
-        case Heuristic::Zero: f.template operator()<Heuristic::Zero>(); break;
-      }
-    }
+    if constexpr (!kHeuristicPolicy) f.template operator()<Heuristic::Zero>();
+    else withHeuristicConstant(heuristic_, f);
   }
 
   // One expansion; the open list's top is valid and not the goal.
@@ -437,18 +429,18 @@ class BestFirstPlanner : public Planner {
     int x = 0, y = 0;
     if constexpr (kCoords) {
       y = rowOf(p);
-      x = p - y * paddedWidth_;
+      x = p - y * grid_.stride;
     }
     const unsigned legal = legalMoves(p);
     const FixedCost g0 = n.g;
     const uint32_t tag = sidTag_;
-    for (unsigned k = 0; k < dirCount_; ++k) {
+    for (unsigned k = 0; k < grid_.dirCount; ++k) {
       // A stack pops the last push first: push in reverse so the first
       // neighbour in SearchOptions::order is explored first.
-      const unsigned i = kLifo ? dirCount_ - 1 - k : k;
+      const unsigned i = kLifo ? grid_.dirCount - 1 - k : k;
       const unsigned d = order_[i];
       if (!((legal >> d) & 1u)) continue;
-      const int32_t q = p + offset_[d];
+      const int32_t q = p + grid_.offset[d];
       Node& m = nodes[q];
       // Untouched in this search means g = inf; selects instead of a branch,
       // which would mispredict often.
@@ -534,27 +526,11 @@ class BestFirstPlanner : public Planner {
     return fixedHeuristic<H>(x - goalX_, y - goalY_);
   }
 
-  int32_t toPadded(Cell c) const { return padded(c % width_, c / width_); }
+  int32_t toPadded(Cell c) const { return padded(c % grid_.width, c / grid_.width); }
 
   void prepareGrid(const Grid& g) {
-    width_ = g.width();
-    height_ = g.height();
-    paddedWidth_ = width_ + 2;
-    // Division by an invariant: with l = ceil(log2 d) and m = ceil(2^(27+l) / d),
-    // (n * m) >> (27 + l) == n / d for every n < 2^27 (Granlund & Montgomery);
-    // padded indices stay below (8192 + 2)^2 < 2^27.
-    unsigned l = 0;
-    while ((1u << l) < static_cast<unsigned>(paddedWidth_)) ++l;
-    rowShift_ = 27 + l;
-    rowMagic_ = ((uint64_t{1} << rowShift_) + static_cast<uint64_t>(paddedWidth_) - 1) / static_cast<uint64_t>(paddedWidth_);
-    const size_t n = static_cast<size_t>(paddedWidth_) * static_cast<size_t>(height_ + 2);
-    free_.assign(n, 0);
-    const uint8_t* src = g.blockedBits().data();
-    for (int y = 0; y < height_; ++y) {
-      uint8_t* dst = free_.data() + padded(0, y);
-      const uint8_t* row = src + static_cast<size_t>(y) * static_cast<size_t>(width_);
-      for (int x = 0; x < width_; ++x) dst[x] = row[x] == 0;
-    }
+    grid_.build(g);
+    const size_t n = grid_.cells();
     if constexpr (kFarParents) parent_.resize(n, -1);
     if (nodes_.size() != n) {
       nodes_.assign(n, Node{kFixedInf, -1, 0});
@@ -595,12 +571,12 @@ class BestFirstPlanner : public Planner {
 
   void configure(const Grid& grid) {
     const SearchOptions& o = problem_.options;
-    eight_ = grid.connectivity() == Connectivity::Eight;
-    dirCount_ = eight_ ? 8 : 4;
+    grid_.eight = grid.connectivity() == Connectivity::Eight;
+    grid_.dirCount = grid_.eight ? 8 : 4;
     const std::array<Dir, 8> all = o.order.all();
     for (size_t i = 0; i < 8; ++i) order_[i] = static_cast<uint8_t>(all[i]);
     for (size_t d = 0; d < 8; ++d) {
-      offset_[d] = kDirDy[d] * paddedWidth_ + kDirDx[d];
+      grid_.offset[d] = kDirDy[d] * grid_.stride + kDirDx[d];
       cost_[d] = d < 4 ? kStraight : kDiagonal;
     }
     heuristic_ = kHeuristicPolicy ? o.heuristicFor(grid) : Heuristic::Zero;
@@ -612,15 +588,9 @@ class BestFirstPlanner : public Planner {
   std::string_view id_;
 
   // grid copy and move tables
-  int width_ = 0, height_ = 0, paddedWidth_ = 0;
-  uint64_t rowMagic_ = 1;
-  unsigned rowShift_ = 0;
-  GridVector<uint8_t> free_;  // 1 = free; padded with a blocked border
-  std::array<int32_t, 8> offset_{};
+  PaddedGrid grid_;
   std::array<FixedCost, 8> cost_{};
   std::array<uint8_t, 8> order_{};  // directions in the neighbour order
-  unsigned dirCount_ = 8;
-  bool eight_ = true;
 
   // search state
   GridVector<Node> nodes_;

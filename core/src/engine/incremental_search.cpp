@@ -38,7 +38,7 @@ void IncrementalPlanner<Policy>::startSearch() {
   status_ = Status::Searching;
   initialize();
   emit(EventType::SearchStarted, toUser(rootP_));
-  if (!free_[rootP_] || !free_[targetP_]) {
+  if (!grid_.free[rootP_] || !grid_.free[targetP_]) {
     // Nothing to search, as for every planner; the state stays valid for a
     // repair once the cell is freed.
     status_ = Status::NoPath;
@@ -53,7 +53,7 @@ void IncrementalPlanner<Policy>::startSearch() {
 template <class Policy>
 void IncrementalPlanner<Policy>::noProblem() {
   forgetPath();
-  width_ = height_ = 0;
+  grid_.width = grid_.height = 0;
   status_ = Status::NoPath;
   emit(EventType::SearchStarted, kNoCell);
   emit(EventType::NoPath, kNoCell);
@@ -64,29 +64,13 @@ void IncrementalPlanner<Policy>::initialize() {
   const Grid& grid = *problem_.grid;
   forgetPath();
   clearClosed();
-  width_ = grid.width();
-  height_ = grid.height();
-  stride_ = width_ + 2;
-  unsigned l = 0;
-  while ((1u << l) < static_cast<unsigned>(stride_)) ++l;
-  rowShift_ = 27 + l;
-  rowMagic_ = ((uint64_t{1} << rowShift_) + static_cast<uint64_t>(stride_) - 1) / static_cast<uint64_t>(stride_);
-  eight_ = grid.connectivity() == Connectivity::Eight;
-  dirCount_ = eight_ ? 8 : 4;
-  for (size_t d = 0; d < 8; ++d) offset_[d] = kDirDy[d] * stride_ + kDirDx[d];
+  grid_.build(grid);
   const auto order = problem_.options.order.all();
   for (size_t i = 0; i < 8; ++i) order_[i] = static_cast<uint8_t>(order[i]);
   heuristic_ = problem_.options.heuristicFor(grid);
   mayBeInconsistent_ = !isAdmissible(heuristic_, grid.connectivity());
 
-  const size_t n = static_cast<size_t>(stride_) * static_cast<size_t>(height_ + 2);
-  free_.assign(n, 0);
-  const uint8_t* src = grid.blockedBits().data();
-  for (int y = 0; y < height_; ++y) {
-    uint8_t* dst = free_.data() + padded(0, y);
-    const uint8_t* row = src + static_cast<size_t>(y) * static_cast<size_t>(width_);
-    for (int x = 0; x < width_; ++x) dst[x] = row[x] == 0;
-  }
+  const size_t n = grid_.cells();
   // Same size: the arrays are reused, a new epoch makes every state stale.
   if (st_.size() != n) {
     st_.assign(n, CellState{kFixedInf, kFixedInf, IndexedHeap::kAbsent, 0});
@@ -116,8 +100,7 @@ void IncrementalPlanner<Policy>::initialize() {
 
 template <class Policy>
 bool IncrementalPlanner<Policy>::gridReshaped() const {
-  const Grid& g = *problem_.grid;
-  return g.width() != width_ || g.height() != height_ || (g.connectivity() == Connectivity::Eight) != eight_;
+  return !grid_.sameShape(*problem_.grid);
 }
 
 // Any key function keeps LPA*'s invariants (rhs from the neighbours' g, the
@@ -145,7 +128,7 @@ void IncrementalPlanner<Policy>::rekeyOpenList() {
 template <class Policy>
 template <Heuristic H>
 FixedCost IncrementalPlanner<Policy>::hOf(uint32_t p) const {
-  const int y = rowOf(p), x = int(p) - y * stride_;
+  const int y = rowOf(p), x = int(p) - y * grid_.stride;
   const Point t = Policy::kForward ? problem_.goal : keyedStart_;
   if constexpr (H == kRuntimeH) return search::fixedHeuristic(heuristic_, x - 1 - t.x, y - 1 - t.y);
   else return search::fixedHeuristic<H>(x - 1 - t.x, y - 1 - t.y);
@@ -154,19 +137,13 @@ FixedCost IncrementalPlanner<Policy>::hOf(uint32_t p) const {
 template <class Policy>
 template <class F>
 void IncrementalPlanner<Policy>::withHeuristic(F&& f) {
-  switch (heuristic_) {
-    case Heuristic::Manhattan: return f.template operator()<Heuristic::Manhattan>();
-    case Heuristic::Octile: return f.template operator()<Heuristic::Octile>();
-    case Heuristic::Euclidean: return f.template operator()<Heuristic::Euclidean>();
-    case Heuristic::Chebyshev: return f.template operator()<Heuristic::Chebyshev>();
-    case Heuristic::Zero: return f.template operator()<Heuristic::Zero>();
-  }
+  search::withHeuristicConstant(heuristic_, f);
 }
 
 // The h a cell shows: to the goal (LPA*) or to the current start (D* Lite).
 template <class Policy>
 double IncrementalPlanner<Policy>::hView(uint32_t p) const {
-  const int y = rowOf(p) - 1, x = int(p) - (y + 1) * stride_ - 1;
+  const int y = rowOf(p) - 1, x = int(p) - (y + 1) * grid_.stride - 1;
   const Point t = Policy::kForward ? problem_.goal : problem_.start;
   return heuristicValue(heuristic_, x - t.x, y - t.y);
 }
@@ -226,10 +203,10 @@ template <class Policy>
 FixedCost IncrementalPlanner<Policy>::lowestRhs(uint32_t s) const {
   const unsigned legal = legalMoves(s);
   FixedCost best = kFixedInf;
-  for (int i = 0; i < dirCount_; ++i) {
+  for (int i = 0; i < int(grid_.dirCount); ++i) {
     const unsigned d = order_[static_cast<size_t>(i)];
     if (!((legal >> d) & 1u)) continue;
-    const FixedCost c = plus(g(s + offset_[d]), moveCost(d));
+    const FixedCost c = plus(g(s + grid_.offset[d]), moveCost(d));
     if (c < best) best = c;
   }
   return best;
@@ -312,10 +289,10 @@ void IncrementalPlanner<Policy>::expand(uint32_t u) {
     open_.popTop(st_.data());  // u is the top: step() expands U.Top()
     if (recordEvents_) emit(EventType::Expanded, toUser(u), value(cu.g), hView(u));
     const FixedCost gu = cu.g;
-    for (int i = 0; i < dirCount_; ++i) {
+    for (int i = 0; i < int(grid_.dirCount); ++i) {
       const unsigned d = order_[static_cast<size_t>(i)];
       if (!((legal >> d) & 1u)) continue;
-      const uint32_t s = u + offset_[d];
+      const uint32_t s = u + grid_.offset[d];
       if (s != rootP_) {
         const FixedCost c = gu + moveCost(d);
         CellState& cs = touch(s);
@@ -328,10 +305,10 @@ void IncrementalPlanner<Policy>::expand(uint32_t u) {
     const FixedCost gOld = cu.g;
     cu.g = kFixedInf;
     if (recordEvents_) emit(EventType::Expanded, toUser(u), kInf, hView(u));
-    for (int i = 0; i < dirCount_; ++i) {
+    for (int i = 0; i < int(grid_.dirCount); ++i) {
       const unsigned d = order_[static_cast<size_t>(i)];
       if (!((legal >> d) & 1u)) continue;
-      const uint32_t s = u + offset_[d];
+      const uint32_t s = u + grid_.offset[d];
       if (s != rootP_ && rhs(s) == gOld + moveCost(d)) touch(s).rhs = lowestRhs(s);
       updateVertex<H>(s);
     }
@@ -345,7 +322,7 @@ void IncrementalPlanner<Policy>::expand(uint32_t u) {
 // time; then the rest of this search runs with h = 0 (see useZeroHeuristic).
 template <class Policy>
 bool IncrementalPlanner<Policy>::tryFinish() {
-  const bool found = free_[targetP_] && rhs(targetP_) != kFixedInf;
+  const bool found = grid_.free[targetP_] && rhs(targetP_) != kFixedInf;
   status_ = found ? Status::Found : Status::NoPath;
   forgetPath();
   if (found && mayBeInconsistent_ && !zeroH_ && !open_.empty()) {
@@ -376,20 +353,20 @@ void IncrementalPlanner<Policy>::ensurePath() const {
   walkBegin_ = 0;
   if (status_ != Status::Found) return;
   uint32_t cur = Policy::kForward ? targetP_ : padded(problem_.start.x, problem_.start.y);
-  if (!free_[cur]) return;
+  if (!grid_.free[cur]) return;
   walk_.push_back(toUser(cur));
   FixedCost bound = rhs(cur);
   while (cur != rootP_) {
     const unsigned legal = legalMoves(cur);
     FixedCost best = kFixedInf;
     uint32_t next = cur;
-    for (int i = 0; i < dirCount_; ++i) {
+    for (int i = 0; i < int(grid_.dirCount); ++i) {
       const unsigned d = order_[static_cast<size_t>(i)];
       if (!((legal >> d) & 1u)) continue;
-      const FixedCost c = plus(g(cur + offset_[d]), moveCost(d));
+      const FixedCost c = plus(g(cur + grid_.offset[d]), moveCost(d));
       if (c < best) {
         best = c;
-        next = cur + offset_[d];
+        next = cur + grid_.offset[d];
       }
     }
     const FixedCost gn = g(next);
@@ -440,17 +417,17 @@ Cell IncrementalPlanner<Policy>::nextCell() const {
   }
   // D* Lite: the first step of the walk, without the rest.
   const uint32_t cur = padded(problem_.start.x, problem_.start.y);
-  if (cur == rootP_ || !free_[cur]) return kNoCell;
+  if (cur == rootP_ || !grid_.free[cur]) return kNoCell;
   const unsigned legal = legalMoves(cur);
   FixedCost best = kFixedInf;
   uint32_t next = cur;
-  for (int i = 0; i < dirCount_; ++i) {
+  for (int i = 0; i < int(grid_.dirCount); ++i) {
     const unsigned d = order_[static_cast<size_t>(i)];
     if (!((legal >> d) & 1u)) continue;
-    const FixedCost c = plus(g(cur + offset_[d]), moveCost(d));
+    const FixedCost c = plus(g(cur + grid_.offset[d]), moveCost(d));
     if (c < best) {
       best = c;
-      next = cur + offset_[d];
+      next = cur + grid_.offset[d];
     }
   }
   return best != kFixedInf && g(next) < rhs(cur) ? toUser(next) : kNoCell;
@@ -470,7 +447,7 @@ void IncrementalPlanner<Policy>::clearClosed() {
 template <class Policy>
 CellView IncrementalPlanner<Policy>::cellView(Cell c) const {
   CellView v;
-  if (status_ == Status::Idle || problem_.grid == nullptr || c < 0 || c >= width_ * height_) return v;
+  if (status_ == Status::Idle || problem_.grid == nullptr || c < 0 || c >= grid_.width * grid_.height) return v;
   const uint32_t p = toPadded(c);
   v.g = value(g(p));
   v.rhs = value(rhs(p));
@@ -488,7 +465,7 @@ CellView IncrementalPlanner<Policy>::cellView(Cell c) const {
 
 template <class Policy>
 uint8_t IncrementalPlanner<Policy>::cellFlags(Cell c) const {
-  if (status_ == Status::Idle || problem_.grid == nullptr || c < 0 || c >= width_ * height_) return 0;
+  if (status_ == Status::Idle || problem_.grid == nullptr || c < 0 || c >= grid_.width * grid_.height) return 0;
   ensurePath();
   const uint32_t p = toPadded(c);
   uint8_t flags = flags_[p] & kFlagMask;
@@ -500,12 +477,12 @@ uint8_t IncrementalPlanner<Policy>::cellFlags(Cell c) const {
 template <class Policy>
 void IncrementalPlanner<Policy>::allCellFlags(std::span<uint8_t> out) const {
   if (status_ == Status::Idle || problem_.grid == nullptr ||
-      out.size() != static_cast<size_t>(width_) * static_cast<size_t>(height_))
+      out.size() != static_cast<size_t>(grid_.width) * static_cast<size_t>(grid_.height))
     return Planner::allCellFlags(out);
   ensurePath();
-  for (int y = 0; y < height_; ++y) {
-    uint8_t* dst = out.data() + static_cast<size_t>(y) * static_cast<size_t>(width_);
-    for (uint32_t x = 0, p = padded(0, y); x < static_cast<uint32_t>(width_); ++x, ++p) {
+  for (int y = 0; y < grid_.height; ++y) {
+    uint8_t* dst = out.data() + static_cast<size_t>(y) * static_cast<size_t>(grid_.width);
+    for (uint32_t x = 0, p = padded(0, y); x < static_cast<uint32_t>(grid_.width); ++x, ++p) {
       uint8_t flags = flags_[p] & kFlagMask;
       const CellState& s = st_[p];
       if (s.stamp == epoch_) {
@@ -557,8 +534,8 @@ template <class Policy>
 FixedCost IncrementalPlanner<Policy>::edge(uint32_t from, uint32_t to) const {
   const int32_t delta = int32_t(to) - int32_t(from);
   const unsigned legal = legalMoves(from);
-  for (int d = 0; d < dirCount_; ++d)
-    if (offset_[static_cast<size_t>(d)] == delta) return ((legal >> d) & 1u) ? moveCost(unsigned(d)) : kFixedInf;
+  for (int d = 0; d < int(grid_.dirCount); ++d)
+    if (grid_.offset[static_cast<size_t>(d)] == delta) return ((legal >> d) & 1u) ? moveCost(unsigned(d)) : kFixedInf;
   return kFixedInf;
 }
 
@@ -592,9 +569,9 @@ void IncrementalPlanner<Policy>::cellsChanged(std::span<const Cell> cells) {
   syncStart();
   std::vector<uint32_t> flipped;
   for (Cell c : cells) {
-    if (c < 0 || c >= width_ * height_) continue;
+    if (c < 0 || c >= grid_.width * grid_.height) continue;
     const uint32_t p = toPadded(c);
-    if (free_[p] != (grid.blocked(c) ? 0 : 1)) flipped.push_back(p);
+    if (grid_.free[p] != (grid.blocked(c) ? 0 : 1)) flipped.push_back(p);
   }
   if (flipped.empty()) return;
   forgetPath();
@@ -603,7 +580,7 @@ void IncrementalPlanner<Policy>::cellsChanged(std::span<const Cell> cells) {
 
   // Undirected edges as (lower cell << 2 | kind), kind = which of these
   // offsets leads to the higher cell.
-  const std::array<int32_t, 4> up = {1, stride_, stride_ - 1, stride_ + 1};
+  const std::array<int32_t, 4> up = {1, grid_.stride, grid_.stride - 1, grid_.stride + 1};
   std::vector<uint64_t> edges;
   auto add = [&](uint32_t a, uint32_t b) {
     const uint32_t lo = std::min(a, b), hi = std::max(a, b);
@@ -612,9 +589,9 @@ void IncrementalPlanner<Policy>::cellsChanged(std::span<const Cell> cells) {
       if (up[k] == delta) edges.push_back(uint64_t(lo) << 2 | k);
   };
   for (uint32_t p : flipped) {
-    for (int d = 0; d < dirCount_; ++d) add(p, p + offset_[static_cast<size_t>(d)]);
-    if (eight_) {
-      const uint32_t l = p - 1, r = p + 1, t = p - stride_, b = p + stride_;
+    for (int d = 0; d < int(grid_.dirCount); ++d) add(p, p + grid_.offset[static_cast<size_t>(d)]);
+    if (grid_.eight) {
+      const uint32_t l = p - 1, r = p + 1, t = p - grid_.stride, b = p + grid_.stride;
       add(l, t);
       add(t, r);
       add(r, b);
@@ -633,7 +610,7 @@ void IncrementalPlanner<Policy>::cellsChanged(std::span<const Cell> cells) {
     const auto [lo, hi] = ends(edges[i]);
     before[i] = edge(lo, hi);
   }
-  for (uint32_t p : flipped) free_[p] ^= 1;
+  for (uint32_t p : flipped) grid_.free[p] ^= 1;
   for (size_t i = 0; i < edges.size(); ++i) {
     const auto [lo, hi] = ends(edges[i]);
     const FixedCost after = edge(lo, hi);

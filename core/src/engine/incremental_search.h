@@ -64,6 +64,7 @@
 #include "engine/fixed_cost.h"
 #include "engine/incremental_heap.h"
 #include "engine/legal_moves.h"
+#include "engine/padded_grid.h"
 #include "replan/planner.h"
 
 namespace replan::incremental {
@@ -143,11 +144,11 @@ class IncrementalPlanner final : public Planner {
   double value(FixedCost c) const { return heuristic_ == Heuristic::Euclidean ? search::approxValue(c) : search::movesValue(c); }
 
   unsigned legalMoves(uint32_t p) const {
-    if (!free_[p]) return 0;
-    const uint8_t* fr = free_.data() + p;
+    if (!grid_.free[p]) return 0;
+    const uint8_t* fr = grid_.free.data() + p;
     unsigned mask = 0;
-    for (int d = 0; d < dirCount_; ++d) mask |= unsigned(fr[offset_[static_cast<size_t>(d)]]) << d;
-    return eight_ ? kLegalMoves8[mask] : mask;
+    for (int d = 0; d < int(grid_.dirCount); ++d) mask |= unsigned(fr[grid_.offset[static_cast<size_t>(d)]]) << d;
+    return grid_.eight ? kLegalMoves8[mask] : mask;
   }
   FixedCost moveCost(unsigned d) const { return d < 4 ? search::kStraight : search::kDiagonal; }
 
@@ -161,23 +162,16 @@ class IncrementalPlanner final : public Planner {
   }
   bool inOpen(uint32_t p) const { return st_[p].stamp == epoch_ && st_[p].heapPos != IndexedHeap::kAbsent; }
 
-  uint32_t padded(int x, int y) const { return static_cast<uint32_t>((y + 1) * stride_ + (x + 1)); }
-  uint32_t toPadded(Cell c) const { return padded(c % width_, c / width_); }
-  Cell toUser(uint32_t p) const { return (int(p) / stride_ - 1) * width_ + (int(p) % stride_ - 1); }
-  // p / stride_ by multiply and shift (exact for p < 2^27; see the best-first engine).
-  int rowOf(uint32_t p) const { return static_cast<int>((static_cast<uint64_t>(p) * rowMagic_) >> rowShift_); }
+  uint32_t padded(int x, int y) const { return static_cast<uint32_t>((y + 1) * grid_.stride + (x + 1)); }
+  uint32_t toPadded(Cell c) const { return padded(c % grid_.width, c / grid_.width); }
+  Cell toUser(uint32_t p) const { return (int(p) / grid_.stride - 1) * grid_.width + (int(p) % grid_.stride - 1); }
+  int rowOf(uint32_t p) const { return grid_.rowOf(static_cast<int32_t>(p)); }
 
   // Grid copy and per-cell state, all indexed by padded cell.
-  int width_ = 0, height_ = 0, stride_ = 0;
-  uint64_t rowMagic_ = 1;
-  unsigned rowShift_ = 0;
-  bool eight_ = true;
-  int dirCount_ = 8;
-  std::array<int32_t, 8> offset_{};  // by Dir
+  search::PaddedGrid grid_;
   std::array<uint8_t, 8> order_{};   // SearchOptions::order as Dir indices
   Heuristic heuristic_ = Heuristic::Octile;
   bool mayBeInconsistent_ = false;
-  std::vector<uint8_t> free_;
   std::vector<CellState> st_;
   uint32_t epoch_ = 0;
   mutable std::vector<uint8_t> flags_;  // kClosed, kOnPath

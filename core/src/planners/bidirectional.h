@@ -66,6 +66,7 @@
 #include "engine/best_first_search.h"
 #include "engine/fixed_cost.h"
 #include "engine/legal_moves.h"
+#include "engine/padded_grid.h"
 #include "engine/open_list.h"
 #include "replan/planner.h"
 
@@ -127,44 +128,44 @@ class BidirectionalPlanner final : public Planner {
 
   CellView cellView(Cell c) const override {
     CellView v;
-    if (problem_.grid == nullptr || c < 0 || c >= width_ * height_) return v;
+    if (problem_.grid == nullptr || c < 0 || c >= grid_.width * grid_.height) return v;
     const int32_t p = toPadded(c);
     const unsigned side = shownSide(p);
     const Frontier& fr = sides_[side];
     v.flags = flagsOf(p);
-    v.h = hValue(fixedHeuristic(heuristic_, p % stride_ - fr.targetX, p / stride_ - fr.targetY));
+    v.h = hValue(fixedHeuristic(heuristic_, p % grid_.stride - fr.targetX, p / grid_.stride - fr.targetY));
     if (touched(side, p)) v.g = movesValue(fr.nodes[static_cast<size_t>(p)].g);
     return v;
   }
 
   uint8_t cellFlags(Cell c) const override {
-    if (problem_.grid == nullptr || c < 0 || c >= width_ * height_) return 0;
+    if (problem_.grid == nullptr || c < 0 || c >= grid_.width * grid_.height) return 0;
     return flagsOf(toPadded(c));
   }
 
   void allCellFlags(std::span<uint8_t> out) const override {
-    if (problem_.grid == nullptr || out.size() != static_cast<size_t>(width_) * static_cast<size_t>(height_))
+    if (problem_.grid == nullptr || out.size() != static_cast<size_t>(grid_.width) * static_cast<size_t>(grid_.height))
       return Planner::allCellFlags(out);
-    for (int y = 0; y < height_; ++y) {
-      uint8_t* dst = out.data() + static_cast<size_t>(y) * static_cast<size_t>(width_);
+    for (int y = 0; y < grid_.height; ++y) {
+      uint8_t* dst = out.data() + static_cast<size_t>(y) * static_cast<size_t>(grid_.width);
       const int32_t row = padded(0, y);
-      for (int x = 0; x < width_; ++x) dst[x] = flagsOf(row + x);
+      for (int x = 0; x < grid_.width; ++x) dst[x] = flagsOf(row + x);
     }
   }
 
   void cellsChanged(std::span<const Cell> cells) override {
     if (problem_.grid == nullptr) return;
     const Grid& g = *problem_.grid;
-    if (g.width() != width_ || g.height() != height_) return prepareGrid(g);
+    if (g.width() != grid_.width || g.height() != grid_.height) return prepareGrid(g);
     for (Cell c : cells)
-      if (c >= 0 && c < width_ * height_) free_[static_cast<size_t>(toPadded(c))] = g.blocked(c) ? 0 : 1;
+      if (c >= 0 && c < grid_.width * grid_.height) grid_.free[static_cast<size_t>(toPadded(c))] = g.blocked(c) ? 0 : 1;
   }
 
  protected:
   void startSearch() override {
     if (problem_.grid == nullptr) return;  // replan() before any reset(): stay Idle
     const Grid& grid = *problem_.grid;
-    if (grid.width() != width_ || grid.height() != height_) prepareGrid(grid);
+    if (grid.width() != grid_.width || grid.height() != grid_.height) prepareGrid(grid);
     ++stats_.searches;
     nextSearchId();
     for (Frontier& fr : sides_) {
@@ -190,7 +191,7 @@ class BidirectionalPlanner final : public Planner {
     startP_ = padded(s.x, s.y);
     goalP_ = padded(t.x, t.y);
     emit(EventType::SearchStarted, grid.index(s));
-    if (!free_[static_cast<size_t>(startP_)] || !free_[static_cast<size_t>(goalP_)]) return fail();
+    if (!grid_.free[static_cast<size_t>(startP_)] || !grid_.free[static_cast<size_t>(goalP_)]) return fail();
     open(kForward, startP_);
     open(kBackward, goalP_);
     checkDone();
@@ -203,13 +204,7 @@ class BidirectionalPlanner final : public Planner {
     if constexpr (!kAStar) {
       f.template operator()<Heuristic::Zero>();
     } else {
-      switch (heuristic_) {
-        case Heuristic::Manhattan: f.template operator()<Heuristic::Manhattan>(); break;
-        case Heuristic::Octile: f.template operator()<Heuristic::Octile>(); break;
-        case Heuristic::Euclidean: f.template operator()<Heuristic::Euclidean>(); break;
-        case Heuristic::Chebyshev: f.template operator()<Heuristic::Chebyshev>(); break;
-        case Heuristic::Zero: f.template operator()<Heuristic::Zero>(); break;
-      }
+      search::withHeuristicConstant(heuristic_, f);
     }
   }
 
@@ -219,7 +214,7 @@ class BidirectionalPlanner final : public Planner {
     Node& n = fr.nodes[static_cast<size_t>(p)];
     n.g = 0;
     n.meta = sidTag_ | kOpen;
-    const FixedCost h = fixedHeuristic(heuristic_, p % stride_ - fr.targetX, p / stride_ - fr.targetY);
+    const FixedCost h = fixedHeuristic(heuristic_, p % grid_.stride - fr.targetX, p / grid_.stride - fr.targetY);
     if constexpr (kAStar) fr.heap.push(entryFor(p, 0, h), fr.nodes.data());
     else fr.fifo.push(p);
     ++stats_.generated;
@@ -244,15 +239,15 @@ class BidirectionalPlanner final : public Planner {
     Node& n = nodes[p];
     n.meta = (n.meta & ~uint32_t{kOpen}) | kClosed;
     ++stats_.expanded;
-    const int y = p / stride_, x = p - y * stride_;
+    const int y = p / grid_.stride, x = p - y * grid_.stride;
     if (recordEvents_) emit(EventType::Expanded, toUser(p), movesValue(n.g), hValue(hAt<H>(me, x, y)));
 
     const unsigned legal = legalMoves(p);
     const FixedCost g0 = n.g;
-    for (unsigned i = 0; i < dirCount_; ++i) {
+    for (unsigned i = 0; i < grid_.dirCount; ++i) {
       const unsigned d = order_[i];
       if (!((legal >> d) & 1u)) continue;
-      const int32_t q = p + offset_[d];
+      const int32_t q = p + grid_.offset[d];
       Node& m = nodes[q];
       const bool fresh = (m.meta & ~0xFFu) != sidTag_;
       if constexpr (!kAStar) {
@@ -340,7 +335,7 @@ class BidirectionalPlanner final : public Planner {
   }
 
   int32_t parentOf(const Frontier& fr, int32_t p) const {
-    return p - offset_[fr.nodes[static_cast<size_t>(p)].parentDir()];
+    return p - grid_.offset[fr.nodes[static_cast<size_t>(p)].parentDir()];
   }
 
   // The node's meta if this search touched it in that direction, else 0.
@@ -378,28 +373,19 @@ class BidirectionalPlanner final : public Planner {
   }
 
   unsigned legalMoves(int32_t p) const {
-    const uint8_t* fr = free_.data() + p;
+    const uint8_t* fr = grid_.free.data() + p;
     unsigned mask = 0;
-    for (unsigned d = 0; d < dirCount_; ++d) mask |= unsigned(fr[offset_[d]]) << d;
-    return eight_ ? kLegalMoves8[mask] : mask;
+    for (unsigned d = 0; d < grid_.dirCount; ++d) mask |= unsigned(fr[grid_.offset[d]]) << d;
+    return grid_.eight ? kLegalMoves8[mask] : mask;
   }
 
-  int32_t padded(int x, int y) const { return (y + 1) * stride_ + (x + 1); }
-  int32_t toPadded(Cell c) const { return padded(c % width_, c / width_); }
-  Cell toUser(int32_t p) const { return (p / stride_ - 1) * width_ + (p % stride_ - 1); }
+  int32_t padded(int x, int y) const { return (y + 1) * grid_.stride + (x + 1); }
+  int32_t toPadded(Cell c) const { return padded(c % grid_.width, c / grid_.width); }
+  Cell toUser(int32_t p) const { return (p / grid_.stride - 1) * grid_.width + (p % grid_.stride - 1); }
 
   void prepareGrid(const Grid& g) {
-    width_ = g.width();
-    height_ = g.height();
-    stride_ = width_ + 2;
-    const size_t n = static_cast<size_t>(stride_) * static_cast<size_t>(height_ + 2);
-    free_.assign(n, 0);
-    const uint8_t* src = g.blockedBits().data();
-    for (int y = 0; y < height_; ++y) {
-      uint8_t* dst = free_.data() + padded(0, y);
-      const uint8_t* row = src + static_cast<size_t>(y) * static_cast<size_t>(width_);
-      for (int x = 0; x < width_; ++x) dst[x] = row[x] == 0;
-    }
+    grid_.build(g);
+    const size_t n = grid_.cells();
     if (sides_[kForward].nodes.size() != n) {
       for (Frontier& fr : sides_) fr.nodes.assign(n, Node{kFixedInf, -1, 0});
       searchId_ = 0;
@@ -419,12 +405,12 @@ class BidirectionalPlanner final : public Planner {
 
   void configure(const Grid& grid) {
     const SearchOptions& o = problem_.options;
-    eight_ = grid.connectivity() == Connectivity::Eight;
-    dirCount_ = eight_ ? 8 : 4;
+    grid_.eight = grid.connectivity() == Connectivity::Eight;
+    grid_.dirCount = grid_.eight ? 8 : 4;
     const std::array<Dir, 8> all = o.order.all();
     for (size_t i = 0; i < 8; ++i) order_[i] = static_cast<uint8_t>(all[i]);
     for (size_t d = 0; d < 8; ++d) {
-      offset_[d] = kDirDy[d] * stride_ + kDirDx[d];
+      grid_.offset[d] = kDirDy[d] * grid_.stride + kDirDx[d];
       cost_[d] = d < 4 ? kStraight : kDiagonal;
     }
     heuristic_ = kAStar ? o.heuristicFor(grid) : Heuristic::Zero;
@@ -434,13 +420,9 @@ class BidirectionalPlanner final : public Planner {
   std::string_view id_;
 
   // grid copy and move tables
-  int width_ = 0, height_ = 0, stride_ = 0;
-  std::vector<uint8_t> free_;  // 1 = free; padded with a blocked border
-  std::array<int32_t, 8> offset_{};
+  search::PaddedGrid grid_;
   std::array<FixedCost, 8> cost_{};
   std::array<uint8_t, 8> order_{};  // directions in the neighbour order
-  unsigned dirCount_ = 8;
-  bool eight_ = true;
   Heuristic heuristic_ = Heuristic::Zero;
   bool largerG_ = true;
 

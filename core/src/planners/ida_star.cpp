@@ -42,6 +42,7 @@
 
 #include "engine/fixed_cost.h"
 #include "engine/legal_moves.h"
+#include "engine/padded_grid.h"
 #include "replan/registry.h"
 
 namespace replan {
@@ -98,29 +99,29 @@ class IdaStarPlanner final : public Planner {
   uint8_t cellFlags(Cell c) const override { return valid(c) ? flagsOf(toPadded(c)) : 0; }
 
   void allCellFlags(std::span<uint8_t> out) const override {
-    if (problem_.grid == nullptr || out.size() != static_cast<size_t>(width_) * static_cast<size_t>(height_))
+    if (problem_.grid == nullptr || out.size() != static_cast<size_t>(grid_.width) * static_cast<size_t>(grid_.height))
       return Planner::allCellFlags(out);
-    for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x)
-        out[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)] = flagsOf(padded(x, y));
+    for (int y = 0; y < grid_.height; ++y)
+      for (int x = 0; x < grid_.width; ++x)
+        out[static_cast<size_t>(y) * static_cast<size_t>(grid_.width) + static_cast<size_t>(x)] = flagsOf(padded(x, y));
   }
 
   void cellsChanged(std::span<const Cell> cells) override {
     if (problem_.grid == nullptr) return;
     const Grid& g = *problem_.grid;
-    if (g.width() != width_ || g.height() != height_) {
+    if (g.width() != grid_.width || g.height() != grid_.height) {
       prepareGrid(g);
       return;
     }
     for (Cell c : cells)
-      if (c >= 0 && c < width_ * height_) free_[static_cast<size_t>(toPadded(c))] = g.blocked(c) ? 0 : 1;
+      if (c >= 0 && c < grid_.width * grid_.height) grid_.free[static_cast<size_t>(toPadded(c))] = g.blocked(c) ? 0 : 1;
   }
 
  protected:
   void startSearch() override {
     if (problem_.grid == nullptr) return;  // replan() before any reset(): stay Idle
     const Grid& grid = *problem_.grid;
-    if (grid.width() != width_ || grid.height() != height_) prepareGrid(grid);
+    if (grid.width() != grid_.width || grid.height() != grid_.height) prepareGrid(grid);
     ++stats_.searches;
     clearStack();
     path_.clear();
@@ -139,7 +140,7 @@ class IdaStarPlanner final : public Planner {
     startP_ = padded(s.x, s.y);
     goalP_ = padded(t.x, t.y);
     emit(EventType::SearchStarted, grid.index(s));
-    if (!free_[static_cast<size_t>(startP_)] || !free_[static_cast<size_t>(goalP_)]) return fail();
+    if (!grid_.free[static_cast<size_t>(startP_)] || !grid_.free[static_cast<size_t>(goalP_)]) return fail();
     if (startP_ == goalP_) {
       pushFrame(startP_, 0, kRootDir);
       goalG_ = 0;
@@ -159,13 +160,7 @@ class IdaStarPlanner final : public Planner {
 
   template <class F>
   void withHeuristic(F&& f) {
-    switch (heuristic_) {
-      case Heuristic::Manhattan: f.template operator()<Heuristic::Manhattan>(); break;
-      case Heuristic::Octile: f.template operator()<Heuristic::Octile>(); break;
-      case Heuristic::Euclidean: f.template operator()<Heuristic::Euclidean>(); break;
-      case Heuristic::Chebyshev: f.template operator()<Heuristic::Chebyshev>(); break;
-      case Heuristic::Zero: f.template operator()<Heuristic::Zero>(); break;
-    }
+    search::withHeuristicConstant(heuristic_, f);
   }
 
   // One expansion: the start (a new iteration) or the next child of the top
@@ -188,7 +183,7 @@ class IdaStarPlanner final : public Planner {
     } else {
       Frame& top = stack_.back();
       inDir = top.children[top.next++];
-      p = top.cell + offset_[inDir];
+      p = top.cell + grid_.offset[inDir];
       g = top.g + cost_[inDir];
     }
     Frame& f = pushFrame(p, g, inDir);
@@ -214,14 +209,14 @@ class IdaStarPlanner final : public Planner {
   bool generateChildren(Frame& f) {
     const int32_t p = f.cell;
     const unsigned moves = canonicalMoves(p, f.inDir);
-    const int y = p / stride_, x = p - y * stride_;
+    const int y = p / grid_.stride, x = p - y * grid_.stride;
     std::array<FixedCost, 8> fs{}, hs{};
     std::array<bool, 8> lates{};
     unsigned n = 0;
-    for (unsigned i = 0; i < dirCount_; ++i) {
+    for (unsigned i = 0; i < grid_.dirCount; ++i) {
       const unsigned d = order_[i];
       if (!((moves >> d) & 1u)) continue;
-      const int32_t q = p + offset_[d];
+      const int32_t q = p + grid_.offset[d];
       if (depth_[static_cast<size_t>(q)]) continue;  // on the path already: a cycle
       const FixedCost g = f.g + cost_[d];
       const FixedCost h = search::fixedHeuristic<H>(x + kDirDx[d] - goalX_, y + kDirDy[d] - goalY_);
@@ -237,7 +232,7 @@ class IdaStarPlanner final : public Planner {
         return true;
       }
       // Insertion by (f, h, late); equal keys keep the neighbour order.
-      const bool late = !eight_ && kDirDy[d] == 0;
+      const bool late = !grid_.eight && kDirDy[d] == 0;
       unsigned k = n++;
       for (; k > 0 && before(fq, h, late, fs[k - 1], hs[k - 1], lates[k - 1]); --k) {
         fs[k] = fs[k - 1];
@@ -272,25 +267,25 @@ class IdaStarPlanner final : public Planner {
     if (inDir >= 4) {  // diagonal: itself and its two straight parts
       return legal & ((1u << inDir) | (1u << dirOf(kDirDx[inDir], 0)) | (1u << dirOf(0, kDirDy[inDir])));
     }
-    const int32_t prev = p - offset_[inDir];
+    const int32_t prev = p - grid_.offset[inDir];
     const bool horizontal = kDirDy[inDir] == 0;
     unsigned keep = 1u << inDir;
     // 4-connected: a vertical move may always turn (vertical first); 8-connected: never, unless forced.
-    if (!eight_ && !horizontal) keep |= (1u << static_cast<unsigned>(Dir::Left)) | (1u << static_cast<unsigned>(Dir::Right));
+    if (!grid_.eight && !horizontal) keep |= (1u << static_cast<unsigned>(Dir::Left)) | (1u << static_cast<unsigned>(Dir::Right));
     for (const unsigned side : horizontal ? std::array<unsigned, 2>{0, 2} : std::array<unsigned, 2>{1, 3}) {
-      if (free_[static_cast<size_t>(prev + offset_[side])]) continue;  // prev reaches those cells itself
+      if (grid_.free[static_cast<size_t>(prev + grid_.offset[side])]) continue;  // prev reaches those cells itself
       keep |= 1u << side;
-      if (eight_) keep |= 1u << dirOf(kDirDx[inDir] + kDirDx[side], kDirDy[inDir] + kDirDy[side]);
+      if (grid_.eight) keep |= 1u << dirOf(kDirDx[inDir] + kDirDx[side], kDirDy[inDir] + kDirDy[side]);
     }
     return legal & keep;
   }
 
   // Bit d set for every legal move out of p (no corner cutting).
   unsigned legalMoves(int32_t p) const {
-    const uint8_t* fr = free_.data() + p;
+    const uint8_t* fr = grid_.free.data() + p;
     unsigned mask = 0;
-    for (unsigned d = 0; d < dirCount_; ++d) mask |= unsigned(fr[offset_[d]]) << d;
-    return eight_ ? kLegalMoves8[mask] : mask;
+    for (unsigned d = 0; d < grid_.dirCount; ++d) mask |= unsigned(fr[grid_.offset[d]]) << d;
+    return grid_.eight ? kLegalMoves8[mask] : mask;
   }
 
   // Depth-first flood fill from the start; each reached cell keeps the move
@@ -308,16 +303,16 @@ class IdaStarPlanner final : public Planner {
     for (;;) {
       if (p == goalP_) return true;
       const unsigned legal = legalMoves(p);
-      while (d < dirCount_ && (!((legal >> d) & 1u) || reached(p + offset_[d]))) ++d;
-      if (d < dirCount_) {
-        p += offset_[d];
+      while (d < grid_.dirCount && (!((legal >> d) & 1u) || reached(p + grid_.offset[d]))) ++d;
+      if (d < grid_.dirCount) {
+        p += grid_.offset[d];
         region_[static_cast<size_t>(p)] = regionTag_ | d;
         d = 0;
         continue;
       }
       if (p == startP_) return false;
       const unsigned back = region_[static_cast<size_t>(p)] & 7u;
-      p -= offset_[back];
+      p -= grid_.offset[back];
       d = back + 1;
     }
   }
@@ -377,8 +372,8 @@ class IdaStarPlanner final : public Planner {
   }
 
   FixedCost hOf(int32_t p) const {
-    const int y = p / stride_;
-    return search::fixedHeuristic(heuristic_, p - y * stride_ - goalX_, y - goalY_);
+    const int y = p / grid_.stride;
+    return search::fixedHeuristic(heuristic_, p - y * grid_.stride - goalX_, y - goalY_);
   }
   double hValue(FixedCost h) const {
     return heuristic_ == Heuristic::Euclidean ? search::approxValue(h) : search::movesValue(h);
@@ -386,27 +381,18 @@ class IdaStarPlanner final : public Planner {
   double gValue(FixedCost g) const { return search::movesValue(g); }
   double fValue(FixedCost f) const { return hValue(f); }  // exact unless h is euclidean
 
-  bool valid(Cell c) const { return problem_.grid != nullptr && c >= 0 && c < width_ * height_ && !depth_.empty(); }
-  int32_t padded(int x, int y) const { return (y + 1) * stride_ + (x + 1); }
-  int32_t toPadded(Cell c) const { return padded(c % width_, c / width_); }
-  Cell toUser(int32_t p) const { return (p / stride_ - 1) * width_ + (p % stride_ - 1); }
+  bool valid(Cell c) const { return problem_.grid != nullptr && c >= 0 && c < grid_.width * grid_.height && !depth_.empty(); }
+  int32_t padded(int x, int y) const { return (y + 1) * grid_.stride + (x + 1); }
+  int32_t toPadded(Cell c) const { return padded(c % grid_.width, c / grid_.width); }
+  Cell toUser(int32_t p) const { return (p / grid_.stride - 1) * grid_.width + (p % grid_.stride - 1); }
 
   void prepareGrid(const Grid& g) {
-    const bool sameSize = g.width() == width_ && g.height() == height_ && !depth_.empty();
+    const bool sameSize = g.width() == grid_.width && g.height() == grid_.height && !depth_.empty();
     if (sameSize) clearStack();
     else stack_.clear();  // its indices belong to the old layout
     path_.clear();
-    width_ = g.width();
-    height_ = g.height();
-    stride_ = width_ + 2;
-    const size_t n = static_cast<size_t>(stride_) * static_cast<size_t>(height_ + 2);
-    free_.assign(n, 0);
-    const uint8_t* src = g.blockedBits().data();
-    for (int y = 0; y < height_; ++y) {
-      uint8_t* dst = free_.data() + padded(0, y);
-      const uint8_t* row = src + static_cast<size_t>(y) * static_cast<size_t>(width_);
-      for (int x = 0; x < width_; ++x) dst[x] = row[x] == 0;
-    }
+    grid_.build(g);
+    const size_t n = grid_.cells();
     if (sameSize) return;  // stamps stay valid: their tags only grow
     depth_.assign(n, 0);
     closedStamp_.assign(n, 0);
@@ -417,12 +403,12 @@ class IdaStarPlanner final : public Planner {
 
   void configure(const Grid& grid) {
     const SearchOptions& o = problem_.options;
-    eight_ = grid.connectivity() == Connectivity::Eight;
-    dirCount_ = eight_ ? 8 : 4;
+    grid_.eight = grid.connectivity() == Connectivity::Eight;
+    grid_.dirCount = grid_.eight ? 8 : 4;
     const std::array<Dir, 8> all = o.order.all();
     for (size_t i = 0; i < 8; ++i) order_[i] = static_cast<uint8_t>(all[i]);
     for (size_t d = 0; d < 8; ++d) {
-      offset_[d] = kDirDy[d] * stride_ + kDirDx[d];
+      grid_.offset[d] = kDirDy[d] * grid_.stride + kDirDx[d];
       cost_[d] = d < 4 ? search::kStraight : search::kDiagonal;
     }
     heuristic_ = o.heuristicFor(grid);
@@ -430,13 +416,9 @@ class IdaStarPlanner final : public Planner {
   }
 
   // grid copy and move tables
-  int width_ = 0, height_ = 0, stride_ = 0;
-  std::vector<uint8_t> free_;  // 1 = free; padded with a blocked border
-  std::array<int32_t, 8> offset_{};
+  search::PaddedGrid grid_;
   std::array<FixedCost, 8> cost_{};
   std::array<uint8_t, 8> order_{};
-  unsigned dirCount_ = 8;
-  bool eight_ = true;
   Heuristic heuristic_ = Heuristic::Zero;
   uint64_t maxExpansions_ = 0;
 

@@ -1,0 +1,87 @@
+// The copy of the grid every engine searches on: one byte per cell (1 = free)
+// with a blocked border, so a neighbour test needs no bounds check and every
+// direction is a constant index offset. Shared by the best-first and the
+// incremental engines, the bidirectional search and IDA*.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "engine/prefault_allocator.h"
+#include "replan/grid.h"
+#include "replan/heuristic.h"
+
+namespace replan::search {
+
+// What a search needs besides the padded cells: neighbour offsets by Dir,
+// how many directions the connectivity allows, and p / stride without a
+// division.
+struct PaddedGrid {
+  int width = 0, height = 0;
+  int32_t stride = 0;  // width + 2
+  bool eight = true;
+  unsigned dirCount = 8;
+  std::array<int32_t, 8> offset{};  // by Dir
+  GridVector<uint8_t> free;
+
+  // Copies g (sizes, connectivity, free cells). Returns true if the size changed.
+  bool build(const Grid& g) {
+    const bool resized = g.width() != width || g.height() != height;
+    width = g.width();
+    height = g.height();
+    stride = width + 2;
+    eight = g.connectivity() == Connectivity::Eight;
+    dirCount = eight ? 8 : 4;
+    for (size_t d = 0; d < 8; ++d) offset[d] = kDirDy[d] * stride + kDirDx[d];
+    // Division by an invariant: with l = ceil(log2 d) and m = ceil(2^(27+l) / d),
+    // (n * m) >> (27 + l) == n / d for every n < 2^27 (Granlund & Montgomery);
+    // padded indices stay below (8192 + 2)^2 < 2^27.
+    unsigned l = 0;
+    while ((1u << l) < static_cast<unsigned>(stride)) ++l;
+    rowShift_ = 27 + l;
+    rowMagic_ = ((uint64_t{1} << rowShift_) + static_cast<uint64_t>(stride) - 1) / static_cast<uint64_t>(stride);
+    free.assign(cells(), 0);
+    const uint8_t* src = g.blockedBits().data();
+    for (int y = 0; y < height; ++y) {
+      uint8_t* dst = free.data() + padded(0, y);
+      const uint8_t* row = src + static_cast<size_t>(y) * static_cast<size_t>(width);
+      for (int x = 0; x < width; ++x) dst[x] = row[x] == 0;
+    }
+    return resized;
+  }
+
+  bool sameShape(const Grid& g) const {
+    return g.width() == width && g.height() == height && (g.connectivity() == Connectivity::Eight) == eight;
+  }
+  // Takes over cell c of g (after an edit).
+  void update(const Grid& g, Cell c) { free[static_cast<size_t>(toPadded(c))] = g.blocked(c) ? 0 : 1; }
+
+  size_t cells() const { return static_cast<size_t>(stride) * static_cast<size_t>(height + 2); }
+  int32_t padded(int x, int y) const { return (y + 1) * stride + (x + 1); }
+  int32_t toPadded(Cell c) const { return padded(c % width, c / width); }
+  Cell toUser(int32_t p) const { return (rowOf(p) - 1) * width + (p - rowOf(p) * stride - 1); }
+  bool inside(Cell c) const { return c >= 0 && c < width * height; }
+  // p / stride by multiply and shift (exact for p < 2^27).
+  int rowOf(int32_t p) const { return static_cast<int>((static_cast<uint64_t>(p) * rowMagic_) >> rowShift_); }
+  int columnOf(int32_t p) const { return p - rowOf(p) * stride; }
+
+ private:
+  uint64_t rowMagic_ = 1;
+  unsigned rowShift_ = 0;
+};
+
+// Calls f.template operator()<H>() with h as a compile-time constant, so a
+// search loop is instantiated per heuristic and has no switch inside.
+template <class F>
+decltype(auto) withHeuristicConstant(Heuristic h, F&& f) {
+  switch (h) {
+    case Heuristic::Manhattan: return f.template operator()<Heuristic::Manhattan>();
+    case Heuristic::Octile: return f.template operator()<Heuristic::Octile>();
+    case Heuristic::Euclidean: return f.template operator()<Heuristic::Euclidean>();
+    case Heuristic::Chebyshev: return f.template operator()<Heuristic::Chebyshev>();
+    case Heuristic::Zero: break;
+  }
+  return f.template operator()<Heuristic::Zero>();
+}
+
+}  // namespace replan::search
