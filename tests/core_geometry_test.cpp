@@ -35,8 +35,9 @@ TEST_CASE("lineOfSight agrees with box clipping on random grids and segments") {
       REQUIRE(dense.cells.size() == (move ? 2u : walk.size()));
       REQUIRE(dense.cost.back() == Approx(std::hypot(a.x - b.x, a.y - b.y)));
     }
-  REQUIRE(clear > 1000);
-  REQUIRE(blocked > 1000);
+  // Both kinds are common (a fifth of the segments at least).
+  REQUIRE(clear * 5 > clear + blocked);
+  REQUIRE(blocked * 5 > clear + blocked);
 }
 
 TEST_CASE("a diagonal segment through a corner needs both cells beside it free") {

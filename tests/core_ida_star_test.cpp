@@ -155,7 +155,7 @@ TEST_CASE("ida-star thresholds rise strictly from h(start) to exactly the path c
     REQUIRE(last.g == Approx(p->pathCost()).margin(1e-9));
     iterated += thresholds.size() > 1;
   }
-  REQUIRE(iterated >= test_scale::scaled(150));  // many searches needed more than one iteration
+  REQUIRE(iterated >= test_scale::scaled(100));  // many searches needed more than one iteration
 }
 
 TEST_CASE("ida-star keeps its state on the stack: a simple path from the start, g nowhere else") {

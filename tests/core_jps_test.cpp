@@ -111,8 +111,8 @@ TEST_CASE("jps finds the oracle's cost on random 8-connected grids, along straig
     REQUIRE(jps->pathCost() == Approx(optimal).margin(1e-9));
     ++found;
   }
-  CHECK(found > 200);
-  CHECK(none > 10);
+  CHECK(found > test_scale::scaled(200));
+  CHECK(none > test_scale::scaled(10));
 }
 
 TEST_CASE("jps equals A*'s cost on every query of the three MovingAI scenarios") {
@@ -279,7 +279,7 @@ TEST_CASE("jps on a 4-connected grid expands like A* and finds its costs") {
     REQUIRE(jps->stats() == astar->stats());
     found += jps->status() == Status::Found;
   }
-  CHECK(found > 30);
+  CHECK(found > test_scale::scaled(30));
 }
 
 TEST_CASE("jps crosses an open room along one diagonal and one straight segment") {
