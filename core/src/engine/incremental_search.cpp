@@ -357,18 +357,8 @@ void IncrementalPlanner<Policy>::ensurePath() const {
   walk_.push_back(toUser(cur));
   FixedCost bound = rhs(cur);
   while (cur != rootP_) {
-    const unsigned legal = legalMoves(cur);
-    FixedCost best = kFixedInf;
-    uint32_t next = cur;
-    for (int i = 0; i < int(grid_.dirCount); ++i) {
-      const unsigned d = order_[static_cast<size_t>(i)];
-      if (!((legal >> d) & 1u)) continue;
-      const FixedCost c = plus(g(cur + grid_.offset[d]), moveCost(d));
-      if (c < best) {
-        best = c;
-        next = cur + grid_.offset[d];
-      }
-    }
+    FixedCost best;
+    const uint32_t next = bestNeighbour(cur, best);
     const FixedCost gn = g(next);
     if (best == kFixedInf || !(gn < bound)) {  // g-values not (yet) repaired around here
       walk_.clear();
@@ -390,6 +380,25 @@ void IncrementalPlanner<Policy>::ensurePath() const {
     walkBegin_ = static_cast<size_t>(at - walk_.begin());
   }
   for (size_t k = walkBegin_; k < walk_.size(); ++k) flags_[toPadded(walk_[k])] |= kOnPath;
+}
+
+// One step of the walk: the neighbour s' minimising c(cur, s') + g(s'), the
+// first in SearchOptions::order on ties; cur itself (best = inf) if none.
+template <class Policy>
+uint32_t IncrementalPlanner<Policy>::bestNeighbour(uint32_t cur, FixedCost& best) const {
+  const unsigned legal = legalMoves(cur);
+  best = kFixedInf;
+  uint32_t next = cur;
+  for (int i = 0; i < int(grid_.dirCount); ++i) {
+    const unsigned d = order_[static_cast<size_t>(i)];
+    if (!((legal >> d) & 1u)) continue;
+    const FixedCost c = plus(g(cur + grid_.offset[d]), moveCost(d));
+    if (c < best) {
+      best = c;
+      next = cur + grid_.offset[d];
+    }
+  }
+  return next;
 }
 
 template <class Policy>
@@ -418,18 +427,8 @@ Cell IncrementalPlanner<Policy>::nextCell() const {
   // D* Lite: the first step of the walk, without the rest.
   const uint32_t cur = padded(problem_.start.x, problem_.start.y);
   if (cur == rootP_ || !grid_.free[cur]) return kNoCell;
-  const unsigned legal = legalMoves(cur);
-  FixedCost best = kFixedInf;
-  uint32_t next = cur;
-  for (int i = 0; i < int(grid_.dirCount); ++i) {
-    const unsigned d = order_[static_cast<size_t>(i)];
-    if (!((legal >> d) & 1u)) continue;
-    const FixedCost c = plus(g(cur + grid_.offset[d]), moveCost(d));
-    if (c < best) {
-      best = c;
-      next = cur + grid_.offset[d];
-    }
-  }
+  FixedCost best;
+  const uint32_t next = bestNeighbour(cur, best);
   return best != kFixedInf && g(next) < rhs(cur) ? toUser(next) : kNoCell;
 }
 

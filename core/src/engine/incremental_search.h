@@ -137,6 +137,7 @@ class IncrementalPlanner final : public Planner {
   double hView(uint32_t p) const;
   // The walk of path() into walk_ (root end last for LPA*); marks kOnPath.
   void ensurePath() const;
+  uint32_t bestNeighbour(uint32_t cur, FixedCost& best) const;
   void forgetPath();
   void clearClosed();
   FixedCost edge(uint32_t from, uint32_t to) const;
