@@ -26,7 +26,7 @@ std::string write(const std::string& name, const std::string& text) {
 std::vector<std::string> idsWith(bool terrain) {
   std::vector<std::string> ids;
   for (const replan::PlannerInfo& p : replan::plannerRegistry())
-    if (p.has(replan::kCapTerrain) == terrain && p.supports(replan::Connectivity::Eight)) ids.push_back(p.id);
+    if (p.runsOnTerrain() == terrain && p.supports(replan::Connectivity::Eight)) ids.push_back(p.id);
   return ids;
 }
 

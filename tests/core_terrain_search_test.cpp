@@ -18,8 +18,33 @@ using namespace replan;
 
 namespace {
 
-const char* const kOptimal[] = {"astar", "dijkstra", "forward-astar", "dstar-lite", "lpa"};
-const char* const kIncremental[] = {"dstar-lite", "lpa"};
+// Planners that run on terrain, from their descriptors (a new one is picked up by these tests).
+std::vector<const PlannerInfo*> terrainPlanners() {
+  std::vector<const PlannerInfo*> out;
+  for (const PlannerInfo& info : plannerRegistry())
+    if (info.runsOnTerrain()) out.push_back(&info);
+  return out;
+}
+
+// Optimal on terrain now, or once an anytime planner stops improving.
+bool cheapestOnTerrain(const PlannerInfo& info) {
+  return info.has(kCapTerrain) && (info.optimal() || info.has(kCapAnytime));
+}
+
+double boundOf(const PlannerInfo& info) {
+  for (const ParamSpec& s : info.params)
+    if (s.id == info.optimalityBound) return s.defaultValue;
+  return 1.0;
+}
+
+// Lets an anytime planner improve until it has nothing left to improve.
+void runToTheEnd(Planner& p) {
+  p.run();
+  for (int i = 0; i < 64 && p.status() == Status::Found && p.improvable(); ++i) {
+    p.replan();
+    p.run();
+  }
+}
 
 bool near(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
 
@@ -61,39 +86,60 @@ void checkPlan(const Planner& p, const Grid& g, Point s, Point t) {
   REQUIRE(near(p.pathCost(), want));
 }
 
-Point randomFree(const Grid& g, Rng& rng) {
-  for (;;) {
-    const Point q{rng.below(g.width()), rng.below(g.height())};
-    if (!g.blocked(q)) return q;
-  }
-}
-
 }  // namespace
 
-TEST_CASE("terrain planners find the cheapest weighted path, 4- and 8-connected") {
+TEST_CASE("every planner that runs on terrain keeps its descriptor's promise on weighted grids, 4- and 8-connected") {
   const auto worlds = weightedWorlds(test_scale::scaled(300), 4242);
-  for (const char* id : kOptimal) {
-    const PlannerInfo* info = findPlanner(id);
-    REQUIRE(info != nullptr);
-    REQUIRE(info->has(kCapTerrain));
+  const auto planners = terrainPlanners();
+  REQUIRE(planners.size() >= 6);
+  for (const PlannerInfo* info : planners) {
+    const bool segments = info->has(kCapAnyAngle) || info->has(kCapJumps);
+    // Segment paths need a terrain rule for straight lines; none is claimed yet.
+    REQUIRE_FALSE(segments);
+    size_t checked = 0;
     for (const auto& w : worlds) {
+      if (!info->supports(w.grid.connectivity())) continue;
+      SearchOptions o;
+      o.maxExpansions = 400'000;
       auto p = info->make();
-      p->reset({&w.grid, w.start, w.goal, {}});
-      p->run();
-      checkPlan(*p, w.grid, w.start, w.goal);
+      p->reset({&w.grid, w.start, w.goal, o});
+      if (cheapestOnTerrain(*info)) runToTheEnd(*p);
+      else p->run();
+      if (p->status() == Status::WorkBound) continue;
+      ++checked;
+      if (cheapestOnTerrain(*info)) {
+        checkPlan(*p, w.grid, w.start, w.goal);
+        continue;
+      }
+      const double want = terrain_oracle::shortestCost(w.grid, w.start, w.goal);
+      INFO(info->id << " " << w.grid.width() << "x" << w.grid.height() << " conn " << int(w.grid.connectivity()));
+      if (std::isinf(want)) {
+        REQUIRE(p->status() == Status::NoPath);
+        continue;
+      }
+      REQUIRE(p->status() == Status::Found);
+      double cost = -1;
+      REQUIRE(terrain_oracle::validPath(w.grid, p->path(), w.start, w.goal, &cost));
+      REQUIRE(near(p->pathCost(), cost));  // priced by the terrain, cost-blind or not
+      REQUIRE(cost >= want - 1e-9);
+      if (info->has(kCapTerrain) && info->optimality == Optimality::Bounded)
+        REQUIRE(cost <= boundOf(*info) * want + 1e-9);
     }
+    INFO(info->id);
+    REQUIRE(checked * 10 >= worlds.size() * (info->supports(Connectivity::Four) ? 9 : 4));
   }
 }
 
 TEST_CASE("the heuristic is scaled by the smallest cost: every admissible one stays optimal") {
   const auto worlds = weightedWorlds(test_scale::scaled(120), 77);
-  for (const char* id : {"astar", "dstar-lite", "lpa"})
+  for (const PlannerInfo* info : terrainPlanners())
     for (Heuristic h : {Heuristic::Octile, Heuristic::Euclidean, Heuristic::Chebyshev, Heuristic::Manhattan})
       for (const auto& w : worlds) {
-        if (!isAdmissible(h, w.grid.connectivity())) continue;
+        if (!info->optimal() || !info->has(kCapTerrain) || info->has(kCapAnyAngle) || info->has(kCapJumps)) continue;
+        if (!isAdmissible(h, w.grid.connectivity()) || !info->supports(w.grid.connectivity())) continue;
         SearchOptions o;
         o.heuristic = h;
-        auto p = makePlanner(id);
+        auto p = info->make();
         p->reset({&w.grid, w.start, w.goal, o});
         p->run();
         checkPlan(*p, w.grid, w.start, w.goal);
@@ -122,17 +168,20 @@ TEST_CASE("weighted A* on terrain stays within its bound") {
   }
 }
 
-TEST_CASE("D* Lite and LPA* repair after random cost changes as a fresh weighted Dijkstra would") {
+TEST_CASE("dynamic terrain planners replan after random cost changes to what a fresh weighted Dijkstra finds") {
   const int cases = test_scale::scaled(60);
-  for (const char* id : kIncremental) {
+  for (const PlannerInfo* info : terrainPlanners()) {
+    if (info->kind != PlannerKind::Dynamic || !cheapestOnTerrain(*info)) continue;
+    const std::string id = info->id;
     Rng rng(31);
     const auto worlds = weightedWorlds(cases, 555);
     for (const auto& w0 : worlds) {
       Grid g = w0.grid;
       Point s = w0.start;
+      if (!info->supports(g.connectivity())) continue;
       auto p = makePlanner(id);
       p->reset({&g, s, w0.goal, {}});
-      p->run();
+      runToTheEnd(*p);
       checkPlan(*p, g, s, w0.goal);
       for (int round = 0; round < 8; ++round) {
         std::vector<Cell> changed;
@@ -154,7 +203,7 @@ TEST_CASE("D* Lite and LPA* repair after random cost changes as a fresh weighted
         }
         p->cellsChanged(changed);
         p->replan();
-        p->run();
+        runToTheEnd(*p);
         checkPlan(*p, g, s, w0.goal);
       }
     }
@@ -162,13 +211,15 @@ TEST_CASE("D* Lite and LPA* repair after random cost changes as a fresh weighted
 }
 
 TEST_CASE("a rising and falling smallest cost keeps the incremental heuristic admissible") {
-  for (const char* id : kIncremental) {
+  for (const PlannerInfo* info : terrainPlanners()) {
+    if (!info->has(kCapIncremental) || !cheapestOnTerrain(*info) || !info->supports(Connectivity::Eight)) continue;
+    const std::string id = info->id;
     Grid g(12, 6, Connectivity::Eight);
     for (Cell c = 0; c < g.cellCount(); ++c) g.setCost(c, 5);
     const Point s{0, 0}, t{11, 5};
     auto p = makePlanner(id);
     p->reset({&g, s, t, {}});
-    p->run();
+    runToTheEnd(*p);
     checkPlan(*p, g, s, t);
     std::vector<Cell> changed;
     for (int x = 0; x < 12; ++x) {  // a cheap road along the bottom row
@@ -177,19 +228,19 @@ TEST_CASE("a rising and falling smallest cost keeps the incremental heuristic ad
     }
     p->cellsChanged(changed);
     p->replan();
-    p->run();
+    runToTheEnd(*p);
     checkPlan(*p, g, s, t);
     for (Cell c : changed) g.setCost(c, 40);  // and it gets dear
     p->cellsChanged(changed);
     p->replan();
-    p->run();
+    runToTheEnd(*p);
     checkPlan(*p, g, s, t);
     for (Cell c = 0; c < g.cellCount(); ++c) g.setCost(c, 1);  // back to a unit grid
     std::vector<Cell> all(static_cast<size_t>(g.cellCount()));
     for (Cell c = 0; c < g.cellCount(); ++c) all[static_cast<size_t>(c)] = c;
     p->cellsChanged(all);
     p->replan();
-    p->run();
+    runToTheEnd(*p);
     checkPlan(*p, g, s, t);
     REQUIRE(p->pathCost() == Approx(5 * kSqrt2 + 6));
   }
@@ -229,8 +280,10 @@ TEST_CASE("h shown on terrain is the octile distance times the smallest cost") {
 
 TEST_CASE("navigating weighted terrain: known or fully sensed, the trajectory is the cheapest; else it arrives") {
   const auto worlds = weightedWorlds(test_scale::scaled(80), 2024);
-  for (const char* id : {"forward-astar", "dstar-lite", "lpa"})
+  for (const PlannerInfo* info : terrainPlanners())
     for (const auto& w : worlds) {
+      if (info->kind != PlannerKind::Dynamic || !info->supports(w.grid.connectivity())) continue;
+      const std::string id = info->id;
       const double want = terrain_oracle::shortestCost(w.grid, w.start, w.goal);
       INFO(id << " " << w.grid.width() << "x" << w.grid.height() << " conn " << int(w.grid.connectivity()));
       for (int mode = 0; mode < 3; ++mode) {
@@ -243,7 +296,7 @@ TEST_CASE("navigating weighted terrain: known or fully sensed, the trajectory is
         INFO("mode " << mode);
         REQUIRE(r.reached == !std::isinf(want));
         if (!r.reached) continue;
-        if (mode < 2) REQUIRE(near(r.cost, want));
+        if (mode < 2 && info->optimal() && info->has(kCapTerrain)) REQUIRE(near(r.cost, want));
         else REQUIRE(r.cost >= want - 1e-9);
       }
     }

@@ -39,7 +39,7 @@ std::string capabilitiesText(const PlannerInfo& p) {
       {kCapIncremental, "incremental"}, {kCapLearnsH, "learns-h"},           {kCapAnytime, "anytime"},
       {kCapAnyAngle, "any-angle"},      {kCapBidirectional, "bidirectional"}, {kCapHasRhs, "rhs"},
       {kCapJumps, "jumps"},             {kCapEightOnly, "8-connected-only"},
-      {kCapTerrain, "terrain"},
+      {kCapTerrain, "terrain"},         {kCapCostBlind, "terrain-cost-blind"},
   };
   std::string out;
   for (const auto& [cap, name] : names)

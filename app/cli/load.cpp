@@ -115,10 +115,10 @@ void addCostsOption(Args& args) {
 }
 
 void requireTerrain(const PlannerInfo& planner, const Args& args) {
-  if (!args.has("costs") || planner.has(kCapTerrain)) return;
+  if (!args.has("costs") || planner.runsOnTerrain()) return;
   std::string ids;
   for (const PlannerInfo& p : plannerRegistry())
-    if (p.has(kCapTerrain)) ids += (ids.empty() ? "" : ", ") + p.id;
+    if (p.runsOnTerrain()) ids += (ids.empty() ? "" : ", ") + p.id;
   throw ArgError("--costs: " + planner.id + " does not plan on weighted terrain (planners that do: " + ids + ")");
 }
 

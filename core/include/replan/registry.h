@@ -50,6 +50,8 @@ enum Capability : uint32_t {
   kCapJumps = 64,          // paths join jump points; kScanned marks passed cells
   kCapEightOnly = 128,     // needs an 8-connected grid
   kCapTerrain = 256,       // plans on weighted terrain (Grid::cost) with its optimality kept
+  kCapCostBlind = 512,     // runs on terrain choosing as if every move cost the same (BFS's
+                           // fewest moves): valid paths priced by the terrain, no optimality
 };
 
 // One number of the per-cell view as a planner names it: the renderer writes
@@ -80,6 +82,7 @@ struct PlannerInfo {
   bool optimal() const { return optimality == Optimality::Optimal; }
   bool has(Capability c) const { return (capabilities & c) != 0; }
   bool supports(Connectivity c) const { return !(has(kCapEightOnly) && c != Connectivity::Eight); }
+  bool runsOnTerrain() const { return has(kCapTerrain) || has(kCapCostBlind); }
   std::vector<CellField> fields() const;
   // How a replan keeps earlier work, for narration ("repairs its plan, keeping g and rhs").
   std::string replanText() const;
