@@ -301,3 +301,28 @@ TEST_CASE("navigating weighted terrain: known or fully sensed, the trajectory is
       }
     }
 }
+
+TEST_CASE("setTrueCost: a known-world navigator hears of a dearer and a cheaper cell at once") {
+  Grid g(7, 3, Connectivity::Four);
+  for (int x = 1; x < 6; ++x) g.setBlocked(Point{x, 2}, true);  // rows 0 and 1 only
+  const Point s{0, 0}, t{6, 0};
+  for (const PlannerInfo* info : terrainPlanners()) {
+    if (info->kind != PlannerKind::Dynamic || !cheapestOnTerrain(*info) || !info->optimal()) continue;
+    INFO(info->id);
+    auto p = info->make();
+    NavigatorOptions o;
+    o.knownWorld = true;
+    Navigator nav(g, s, t, *p, {}, o);
+    REQUIRE(nav.setTrueCost(Point{3, 0}, 50));  // the straight row gets dear: the path goes by row 1
+    REQUIRE(nav.setTrueCost(Point{3, 1}, 50));
+    REQUIRE(nav.trueWorld().cost(Point{3, 0}) == 50);
+    REQUIRE_FALSE(nav.setTrueCost(t, 0));  // the goal is never blocked
+    REQUIRE_FALSE(nav.setTrueCost(Point{9, 0}, 3));
+    REQUIRE(nav.setTrueCell(Point{3, 1}, false));  // already free: keeps its cost
+    REQUIRE(nav.trueWorld().cost(Point{3, 1}) == 50);
+    const NavigationResult r = nav.run();
+    REQUIRE(r.reached);
+    REQUIRE(near(r.cost, terrain_oracle::shortestCost(nav.trueWorld(), s, t)));
+    REQUIRE(r.cost == Approx(6 + 49));  // through one dear cell: (1+50)/2 twice
+  }
+}

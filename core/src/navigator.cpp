@@ -322,13 +322,20 @@ std::vector<Cell> Navigator::plan() const {
 
 bool Navigator::setTrueCell(Point p, bool blocked) {
   if (!world_.inBounds(p)) return false;
-  if (blocked && (p == agent_ || p == goal_)) return false;
   const Cell c = world_.index(p);
-  if (world_.blocked(c) == blocked) return true;
-  world_.setBlocked(c, blocked);
+  if (world_.blocked(c) == blocked) return true;  // a free cell keeps its cost
+  return setTrueCost(p, blocked ? 0 : 1);
+}
+
+bool Navigator::setTrueCost(Point p, uint8_t cost) {
+  if (!world_.inBounds(p)) return false;
+  if (cost == 0 && (p == agent_ || p == goal_)) return false;
+  const Cell c = world_.index(p);
+  if (world_.cost(c) == cost) return true;
+  world_.setCost(c, cost);
   if (!options_.knownWorld) return true;  // noticed when sensed
   if (done()) {
-    belief_.setBlocked(c, blocked);
+    belief_.setCost(c, cost);
     untold_.push_back(c);
     return true;
   }

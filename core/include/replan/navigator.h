@@ -93,6 +93,9 @@ class Navigator {
   // and the planner are updated at once; otherwise the agent notices when it
   // senses the cell.
   bool setTrueCell(Point p, bool blocked);
+  // The same for a terrain cost (Grid::cost: 1..255, 0 = blocked): a changed
+  // cost is an edge-cost change the planner hears of as a wall flip is.
+  bool setTrueCost(Point p, uint8_t cost);
 
   // --- moving the goal or the agent; also after the run ended ---------------
   // The goal moves to g. Refused (false, nothing changes) if g is outside or
