@@ -35,6 +35,10 @@ file(GLOB_RECURSE REPLAN_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp)
 add_library(replan_core STATIC ${REPLAN_CORE_SOURCES})
 target_include_directories(replan_core PUBLIC core/include PRIVATE core/src)
 target_link_libraries(replan_core PUBLIC Threads::Threads)
+# Lesson files (core/src/lesson.cpp): toml++ 3 (libtomlplusplus-dev), used
+# header-only in that one file, so it is built (and sanitized, fuzzed) with core.
+find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h REQUIRED)
+target_include_directories(replan_core SYSTEM PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIR})
 
 # --- render: GL drawing + offscreen/PNG helpers; links no GL library itself,
 # the executable picks libGL (window) or libOSMesa (headless). -------------

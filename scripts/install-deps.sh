@@ -10,6 +10,7 @@ packages=(
   xvfb xauth xdotool imagemagick         # GUI smoke test under a virtual display
   clang libclang-rt-14-dev               # sanitizers and libFuzzer
   fonts-dejavu-core                      # readable cell numbers and presentation mode
+  libtomlplusplus-dev                    # lesson files (TOML)
 )
 
 missing=()
