@@ -299,16 +299,18 @@ TEST_CASE("lesson: every shipped lesson parses, validates and runs to its goal")
     }
     CHECK(hasCaption);
     CHECK(hasPause);
-    // Each pane reaches the goal with the lesson's changes applied by move,
-    // and every scripted change is accepted by the navigator.
+    // Each pane reaches the goal with the lesson's changes applied at their
+    // moves and steps, and the navigator accepts every scripted change.
     for (const LessonPane& pane : l.panes) {
       INFO(pane.planner);
       auto planner = makePlanner(pane.planner);
       Navigator nav(l.world, l.start, l.goal, *planner, pane.search, l.navigation);
-      WorldChangeScript script(l.changesByMove());
-      while (!nav.done()) {
-        CHECK(script.applyDue(nav).refused.empty());
-        nav.stepMove();
+      LessonCursor cursor(l);
+      for (uint64_t steps = 0;; ++steps) {
+        for (const LessonEvent* e : cursor.due(nav.moves(), steps))
+          if (e->kind == LessonEvent::Kind::Change) CHECK(applyLessonChanges(nav, *e).refused.empty());
+        if (nav.done()) break;
+        nav.step();
       }
       CHECK(nav.result().reached);
     }

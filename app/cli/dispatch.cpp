@@ -22,13 +22,14 @@ void usage(std::ostream& out, std::span<const Command> commands) {
 
 }  // namespace
 
-std::array<Command, 5> commandTable(int (*bench)(int, char**), int (*render)(int, char**)) {
+std::array<Command, 6> commandTable(int (*bench)(int, char**), int (*render)(int, char**)) {
   return {{
       {"planners", "list planner ids, one per line", cmdPlanners},
       {"solve", "solve every query of a MovingAI .scen file, TSV on stdout", cmdSolve},
       {"navigate", "dynamic navigation in an unknown (or known) world: one query or a whole .scen file", cmdNavigate},
       {"bench", "the paper's study: time, expansions, trajectory cost per planner and size", bench},
       {"render", "export PNG frames of a run (headless, OSMesa)", render},
+      {"lesson", "check a .lesson file: its summary, and a dry run of every pane (--run)", cmdLesson},
   }};
 }
 

@@ -493,6 +493,11 @@ std::vector<const LessonEvent*> LessonCursor::due(uint64_t moves, uint64_t steps
   return out;
 }
 
+AppliedChanges applyLessonChanges(Navigator& navigator, const LessonEvent& change) {
+  if (change.changes.empty()) return {};
+  return applyWorldChanges(navigator, change.changes, change.changes.front().atMove);  // one atMove for all
+}
+
 std::string lessonSummary(const Lesson& lesson) {
   std::ostringstream out;
   if (!lesson.title.empty()) out << "title: " << lesson.title << '\n';

@@ -126,6 +126,10 @@ class LessonCursor {
   std::vector<bool> handed_;
 };
 
+// Applies a Change event's changes to a navigator's true world (as
+// applyWorldChanges does for a --changes file).
+AppliedChanges applyLessonChanges(Navigator& navigator, const LessonEvent& change);
+
 // A few lines describing the lesson: map, panes, settings, events.
 std::string lessonSummary(const Lesson& lesson);
 
