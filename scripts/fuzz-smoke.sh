@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang into ${BUILD_DIR:-build-fuzz} and runs
-# each for ${FUZZ_SECONDS:-30} s, all three at once, on a copy of its seed
+# each for ${FUZZ_SECONDS:-30} s, all four at once, on a copy of its seed
 # corpus (tests/fuzz/corpus stays untouched). Fails on any crash, leak, timeout
 # or out-of-memory input; the reproducer is left in <build>/fuzz-artifacts/<target>/.
 # FUZZ_BUILD_ONLY=1: build, do not run.
@@ -17,18 +17,18 @@ done
 
 cmake -S . -B "$build_dir" -DREPLAN_FUZZ=ON -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
-if ! cmake --build "$build_dir" -j"$jobs" --target fuzz_map fuzz_scen fuzz_changes >"$build_dir/fuzz-build.log" 2>&1; then
+if ! cmake --build "$build_dir" -j"$jobs" --target fuzz_map fuzz_scen fuzz_changes fuzz_lesson >"$build_dir/fuzz-build.log" 2>&1; then
   tail -n 40 "$build_dir/fuzz-build.log" >&2
   echo "fuzz-smoke: build failed (full log: $build_dir/fuzz-build.log)" >&2
   exit 1
 fi
 [ -z "${FUZZ_BUILD_ONLY:-}" ] || exit 0
 
-# All three run at the same time (each is one process bounded by wall time), so
+# All four run at the same time (each is one process bounded by wall time), so
 # the step takes FUZZ_SECONDS however many cores there are.
 pids=()
 trap 'kill "${pids[@]}" 2>/dev/null' INT TERM
-for name in map scen changes; do
+for name in map scen changes lesson; do
   corpus="$build_dir/fuzz-corpus/$name"
   artifacts="$build_dir/fuzz-artifacts/$name"
   rm -rf "$corpus" "$artifacts"
@@ -38,11 +38,11 @@ for name in map scen changes; do
     -rss_limit_mb=2048 -artifact_prefix="$artifacts/" >"$build_dir/fuzz-$name.log" 2>&1 &
   pids+=($!)
 done
-echo "fuzz-smoke: fuzz_map, fuzz_scen, fuzz_changes for ${seconds} s each, side by side" >&2
+echo "fuzz-smoke: fuzz_map, fuzz_scen, fuzz_changes, fuzz_lesson for ${seconds} s each, side by side" >&2
 
 failed=()
 i=0
-for name in map scen changes; do
+for name in map scen changes lesson; do
   artifacts="$build_dir/fuzz-artifacts/$name"
   log="$build_dir/fuzz-$name.log"
   status=0

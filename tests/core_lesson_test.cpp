@@ -11,6 +11,7 @@
 #include "replan/map_io.h"
 #include "replan/navigator.h"
 #include "replan/registry.h"
+#include "run_cli.h"
 
 using namespace replan;
 namespace fs = std::filesystem;
@@ -316,4 +317,23 @@ TEST_CASE("lesson: every shipped lesson parses, validates and runs to its goal")
     }
   }
   CHECK(count >= 6);
+}
+
+TEST_CASE("cli: lesson --check prints the summary, --run plays the panes, a bad lesson is exit 2 with file:line") {
+  const std::string lesson = std::string(REPLAN_ASSETS_DIR) + "/lessons/02-replan-vs-repair.lesson";
+  cli_test::Run r = cli_test::cli({"lesson", "--check", lesson});
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("pane 2: dstar-lite"));
+  CHECK_THAT(r.out, Catch::Contains("move 2: change block 8,1; block 8,2"));
+  r = cli_test::cli({"lesson", "--check", lesson, "--run", "--trail"});
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("  reached: moves "));
+  CHECK_THAT(r.out, Catch::Contains("+"));  // the scripted wall in the trail picture
+
+  const fs::path bad = cli_test::scratch() / "bad.lesson";
+  std::ofstream(bad) << kHead << "[[pane]]\nplanner = \"nope\"\n";
+  r = cli_test::cli({"lesson", "--check", bad.string()});
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Catch::Contains(bad.string() + ":10: unknown planner 'nope'"));
 }

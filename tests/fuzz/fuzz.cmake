@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only): configure a separate build with
 #   CXX=clang++ cmake -B build-fuzz -DREPLAN_FUZZ=ON
 # and run e.g. build-fuzz/fuzz_map tests/fuzz/corpus/map -max_total_time=30
-foreach(target fuzz_map fuzz_scen fuzz_changes)
+foreach(target fuzz_map fuzz_scen fuzz_changes fuzz_lesson)
   add_executable(${target} ${CMAKE_CURRENT_LIST_DIR}/${target}.cpp)
   target_link_libraries(${target} PRIVATE replan_core)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
