@@ -114,7 +114,8 @@ Lesson loadLesson(const std::string& path);
 // Hands out each timeline event once, as soon as the run reaches its moment:
 // the player calls due() with the current move and step counts (at any rate)
 // and gets the events now due, in timeline order. One cursor per consumer
-// (e.g. one per pane for changes, one for captions and pauses).
+// (e.g. one per pane for changes, one for captions and pauses). It points
+// into the lesson, which must outlive it and not move.
 class LessonCursor {
  public:
   explicit LessonCursor(const Lesson& lesson) : timeline_(&lesson.timeline) {}
