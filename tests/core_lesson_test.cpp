@@ -311,7 +311,7 @@ TEST_CASE("lesson: every shipped lesson parses, validates and runs to its goal")
         for (const LessonEvent* e : cursor.due(nav.moves(), steps))
           if (e->kind == LessonEvent::Kind::Change) CHECK(applyLessonChanges(nav, *e).refused.empty());
         if (nav.done()) break;
-        nav.step();
+        nav.stepExpansion();
       }
       CHECK(nav.result().reached);
     }

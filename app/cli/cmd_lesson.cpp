@@ -68,7 +68,7 @@ void dryRun(const Lesson& lesson, size_t index, bool trail) {
             nav.agent().y, std::string(phaseName(nav.phase())).c_str(), note.c_str());
     }
     if (nav.done()) break;
-    nav.step();
+    nav.stepExpansion();
     ++steps;
   }
   const NavigationResult r = nav.result();

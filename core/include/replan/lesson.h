@@ -36,8 +36,9 @@
 //   text = "A wall appears."     # optional caption shown with the pause
 //
 // Moments: at_move = N is when the agent has made N moves (0 = before the
-// first); at_step = N is after N steps of the run (Navigator::step: one
-// expansion while the planner searches, one move while the agent walks).
+// first); at_step = N is after N expansion steps of the run, the GUI's Step
+// (Navigator::stepExpansion: until the planner expands once more or the
+// agent moves once more).
 // Every problem (TOML syntax, an unknown key, a wrong type, a value out of
 // range, a planner or parameter the registry does not know, a cell outside
 // the map or blocked) is a MapError "file:line: reason"; the file is read
