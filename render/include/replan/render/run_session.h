@@ -1,0 +1,120 @@
+// One planner run as a pane shows it, without GL: a planner from the registry
+// driven by a Navigator over its own copy of the world (known or unknown
+// world, sensor radius), with scripted world changes, edits during the run
+// (painting, moving the goal or the agent), its counters, and the GridScene
+// of its current state. The GUI (ui::RunController) and the exporter
+// (`replan-cli render`, headless::NavPane) both run through it, so the same
+// run shows the same counters and the same cells in both.
+//
+// Highlighted ("changed") cells: those whose drawing an event changed
+// (eventChangesCell) and the cells of the true world that a scripted change
+// or an edit changed, each once, since the last clearUpdated().
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "replan/navigator.h"
+#include "replan/registry.h"
+#include "replan/render/changed_cells.h"
+#include "replan/render/scene.h"
+#include "replan/world_changes.h"
+
+namespace replan::render {
+
+// How far one step() goes.
+enum class StepSize : uint8_t {
+  Expansion,  // until the planner expands once more or the agent moves once (Navigator::stepExpansion)
+  Move,       // until the agent has moved once more (Navigator::stepMove)
+  ToEnd,      // until the run ends
+};
+
+struct RunCounters {
+  uint64_t expansions = 0;  // over the whole run, goal moves and relocations included
+  uint64_t searches = 0;    // the first search and every replan or repair
+  uint64_t moves = 0;       // since the start or the last relocation
+  double cost = 0.0;        // trajectory cost in the true world, since the same
+  double planningMillis = 0.0;  // wall time inside the planner (differs run to run)
+};
+
+class RunSession {
+ public:
+  // Called after every unit of work (one expansion while the planner searches,
+  // one move while the agent walks), after that unit's scripted changes. It
+  // may change the world (setTrueCell, setTrueCost): a lesson's "at expansion
+  // 40 block (3,4)". While a hook is set every step size runs unit by unit.
+  using WorkHook = std::function<void(RunSession&)>;
+
+  // Creates the planner (recording events) and the Navigator, and applies the
+  // changes due before the first move. Throws std::invalid_argument if the
+  // planner does not support the grid's connectivity or start/goal are bad.
+  RunSession(const PlannerInfo& info, const Grid& world, Point start, Point goal, SearchOptions search = {},
+             NavigatorOptions options = {}, std::vector<WorldChange> changes = {});
+  RunSession(const RunSession&) = delete;
+  RunSession& operator=(const RunSession&) = delete;
+  ~RunSession();
+
+  // No-op when done. Scripted changes apply as soon as their move is made.
+  void step(StepSize size = StepSize::Expansion);
+  bool done() const { return nav_->done(); }
+  void setWorkHook(WorkHook hook) { hook_ = std::move(hook); }
+
+  // --- edits during the run (also after it ended) ---------------------------
+  // Navigator::setTrueCell / setTrueCost: false if refused (the agent's cell or
+  // the goal, out of bounds). A changed cell is highlighted.
+  bool setTrueCell(Point p, bool blocked);
+  bool setTrueCost(Point p, uint8_t cost);
+  // True if blocking p would be refused (the agent's cell or the goal).
+  bool wouldRefuse(Point p) const { return p == nav_->agent() || p == nav_->goal(); }
+  bool moveGoal(Point g);       // Navigator::setGoal
+  bool relocateAgent(Point s);  // Navigator::relocateAgent
+
+  // --- what happened -----------------------------------------------------------
+  RunCounters counters() const;
+  // The planner's events during the last call that changed the run (the
+  // constructor, step, an edit); for narration and per-search counts.
+  const std::vector<Event>& lastEvents() const { return events_; }
+  const std::vector<Cell>& updated() const { return updated_.cells(); }
+  void clearUpdated();
+  // Scripted changes refused so far (blocking the agent's cell or the goal).
+  const std::vector<WorldChange>& refused() const { return refused_; }
+  // "planning", "moving", "repairing", ... then the planner's live text.
+  std::string statusText() const;
+
+  // --- the pane ------------------------------------------------------------------
+  // The scene of the current state; its pointers and spans stay valid until
+  // the session next changes. Revision: changes whenever the cell colours may.
+  GridScene scene() const;
+  const std::vector<Cell>& plan() const;  // Navigator::plan(), cached until the run changes
+  uint64_t revision() const { return revision_; }
+
+  const Navigator& navigator() const { return *nav_; }
+  const Planner& planner() const { return *planner_; }
+  const PlannerInfo& info() const { return info_; }
+
+ private:
+  class Change;  // one call that changes the run: collects its events and highlights
+  void unitsUntil(StepSize size);
+  void afterWork();
+  void applyDueChanges();
+  void collectEvents();
+  void touch();
+
+  const PlannerInfo& info_;
+  std::unique_ptr<Planner> planner_;
+  std::unique_ptr<Navigator> nav_;
+  WorldChangeScript script_;
+  size_t nextChange_ = 0;  // script_.changes()[nextChange_..] not yet due
+  std::vector<WorldChange> refused_;
+  WorkHook hook_;
+  int depth_ = 0;  // nested Change scopes (an edit from the work hook)
+  std::vector<Event> events_;
+  ChangedCells updated_;
+  mutable std::vector<Cell> plan_;
+  mutable bool planDirty_ = true;
+  uint64_t revision_ = 0;
+};
+
+}  // namespace replan::render

@@ -1,0 +1,136 @@
+// render::RunSession, the run behind a GUI pane and an exported pane: which
+// cells it highlights, its counters after a goal move, scripted changes in
+// every step size, and the work hook a lesson's changes by expansion use.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+#include <vector>
+
+#include "replan/registry.h"
+#include "replan/render/run_session.h"
+
+using namespace replan;
+using render::RunSession;
+using render::StepSize;
+
+namespace {
+
+Grid corridor() { return Grid(12, 3, Connectivity::Four); }
+
+NavigatorOptions worldMode(bool known) {
+  NavigatorOptions o;
+  o.knownWorld = known;
+  return o;
+}
+NavigatorOptions unknownWorld() { return worldMode(false); }
+
+std::vector<Cell> sorted(std::vector<Cell> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("a step highlights the cells its events drew anew, each once, not the agent's new cell", "[render][session]") {
+  const Grid g = corridor();
+  RunSession run(*findPlanner("astar"), g, {0, 1}, {11, 1}, {}, worldMode(true));
+  run.clearUpdated();
+  run.step(StepSize::Expansion);
+  std::set<Cell> expected;
+  for (const Event& e : run.lastEvents())
+    if (render::eventChangesCell(e.type)) expected.insert(e.cell);
+  REQUIRE_FALSE(expected.empty());
+  CHECK(sorted(run.updated()) == std::vector<Cell>(expected.begin(), expected.end()));
+
+  while (run.navigator().phase() == NavPhase::Planning) run.step(StepSize::Expansion);
+  run.clearUpdated();
+  CHECK(run.updated().empty());
+  run.step(StepSize::Expansion);  // a move in a known world: no event, nothing highlighted
+  REQUIRE(run.navigator().moves() == 1);
+  CHECK(run.updated().empty());
+}
+
+TEST_CASE("a scripted change highlights its cell when it changes the world; a refused one is reported", "[render][session]") {
+  const Grid g = corridor();
+  const std::vector<WorldChange> changes = {{1, {6, 0}, true, 1}, {1, {11, 1}, true, 2}, {1, {7, 0}, false, 3}};
+  RunSession run(*findPlanner("dstar-lite"), g, {0, 1}, {11, 1}, {}, unknownWorld(), changes);
+  while (run.navigator().moves() == 0) {
+    run.clearUpdated();
+    run.step(StepSize::Expansion);
+  }
+  const std::vector<Cell>& hl = run.updated();
+  CHECK(std::count(hl.begin(), hl.end(), g.index(6, 0)) == 1);     // blocked now
+  CHECK(std::count(hl.begin(), hl.end(), g.index(7, 0)) == 0);     // was free already
+  CHECK(std::count(hl.begin(), hl.end(), g.index(11, 1)) == 0);    // the goal: refused
+  REQUIRE(run.refused().size() == 1);
+  CHECK(run.refused()[0].line == 2);
+  CHECK(run.navigator().trueWorld().blocked(6, 0));
+}
+
+TEST_CASE("counters stay cumulative over a goal move", "[render][session]") {
+  const Grid g = corridor();
+  RunSession run(*findPlanner("astar"), g, {0, 1}, {11, 1});
+  run.step(StepSize::Move);
+  run.step(StepSize::Move);
+  const render::RunCounters before = run.counters();
+  REQUIRE(before.moves == 2);
+  REQUIRE(run.moveGoal({5, 2}));
+  run.step(StepSize::Expansion);
+  const render::RunCounters after = run.counters();
+  CHECK(after.searches == before.searches + 1);
+  CHECK(after.expansions > before.expansions);  // the planner's own count restarted with the new goal
+  CHECK(run.planner().stats().expanded < after.expansions);
+  CHECK(after.moves == 2);
+  const render::GridScene s = run.scene();
+  REQUIRE(s.counters);
+  CHECK(s.counters->expansions == after.expansions);
+  CHECK(s.counters->searches == after.searches);
+}
+
+TEST_CASE("every step size applies the script at the same moves: the same run", "[render][session]") {
+  Grid g(16, 9, Connectivity::Eight);
+  for (int y = 1; y < 8; ++y) g.setBlocked(Point{8, y}, true);
+  const std::vector<WorldChange> changes = {{2, {5, 4}, true, 1}, {3, {8, 1}, false, 2}, {5, {10, 6}, true, 3}};
+  auto runWith = [&](StepSize size, bool hook) {
+    auto run = std::make_unique<RunSession>(*findPlanner("dstar-lite"), g, Point{1, 4}, Point{14, 4}, SearchOptions{},
+                                            unknownWorld(), changes);
+    if (hook) run->setWorkHook([](RunSession&) {});
+    for (int i = 0; i < 10000 && !run->done(); ++i) run->step(size);
+    REQUIRE(run->done());
+    return run;
+  };
+  const auto reference = runWith(StepSize::Expansion, false);
+  for (const StepSize size : {StepSize::Expansion, StepSize::Move, StepSize::ToEnd})
+    for (const bool hook : {false, true}) {
+      INFO("step size " << static_cast<int>(size) << (hook ? ", with a work hook" : ""));
+      const auto run = runWith(size, hook);
+      CHECK(run->navigator().trail() == reference->navigator().trail());
+      CHECK(run->counters().expansions == reference->counters().expansions);
+      CHECK(run->counters().searches == reference->counters().searches);
+      CHECK(run->counters().cost == reference->counters().cost);
+      CHECK(run->navigator().trueWorld() == reference->navigator().trueWorld());
+    }
+}
+
+TEST_CASE("the work hook sees every expansion and may change the world at one", "[render][session]") {
+  const Grid g(20, 20, Connectivity::Eight);
+  RunSession run(*findPlanner("astar"), g, {1, 10}, {18, 10});
+  std::vector<uint64_t> seen;
+  bool blocked = false;
+  run.setWorkHook([&](RunSession& s) {
+    const uint64_t n = s.counters().expansions;
+    if (seen.empty() || seen.back() != n) seen.push_back(n);
+    if (n == 5 && !blocked) blocked = s.setTrueCell({10, 10}, true);  // on the straight line, before it is reached
+  });
+  run.step(StepSize::Move);  // the whole first search, unit by unit, and one move
+  REQUIRE(blocked);
+  REQUIRE(run.navigator().moves() == 1);
+  REQUIRE(std::find(seen.begin(), seen.end(), 5u) != seen.end());
+  for (size_t i = 1; i < seen.size(); ++i) CHECK(seen[i] == seen[i - 1] + 1);  // none skipped
+  CHECK(std::count(run.updated().begin(), run.updated().end(), g.index(10, 10)) == 1);
+  run.step(StepSize::ToEnd);
+  CHECK(run.navigator().phase() == NavPhase::Reached);
+  const std::vector<Cell>& trail = run.navigator().trail();
+  CHECK(std::find(trail.begin(), trail.end(), g.index(10, 10)) == trail.end());
+}
