@@ -1,7 +1,7 @@
 # replan_headless: OSMesa context + ImGui OpenGL2 backend + PNG files, for
 # replan-cli-render and the snapshot tests. Links libOSMesa (never libGL).
 find_package(ZLIB REQUIRED)
-add_library(replan_headless STATIC headless/offscreen.cpp headless/png.cpp headless/demo_map.cpp headless/nav_pane.cpp)
+add_library(replan_headless STATIC headless/offscreen.cpp headless/png.cpp headless/demo_map.cpp)
 target_include_directories(replan_headless PUBLIC headless)
 target_link_libraries(replan_headless PUBLIC replan_render PkgConfig::IMGUI PkgConfig::OSMESA ZLIB::ZLIB Threads::Threads)
 
