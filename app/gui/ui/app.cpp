@@ -486,29 +486,15 @@ render::DrawStyle App::drawStyle() const {
 
 render::GridScene App::sceneFor(const Pane& p) const {
   render::GridScene s;
-  const Navigator* nav = p.run.navigator();
-  s.title = p.run.displayName();
-  if (nav) {
-    s.world = &nav->trueWorld();
-    s.belief = &nav->belief();
-    if (!nav->options().knownWorld) s.sensedMask = nav->sensedMask();
-    s.revision = p.run.revision();
-    s.planner = &nav->planner();
-    s.start = nav->start();
-    s.goal = nav->goal();
-    s.agent = nav->agent();
-    s.trail = nav->trail();
-    s.plan = p.run.plan();
-    if (const Navigator* nav = p.run.navigator()) s.previousPlan = nav->previousPlan();
-    s.updated = p.run.updated();
-    const NavigationResult r = nav->result();
-    s.counters = render::Counters{r.expanded, r.searches, r.moves, r.cost};
+  if (const render::RunSession* run = p.run.session()) {
+    s = run->scene();  // the same scene `replan-cli render` draws
   } else {
     s.world = &doc_.grid;
     s.revision = doc_.revision;
     s.start = doc_.start;
     s.goal = doc_.goal;
   }
+  s.title = p.run.displayName();
   s.status = p.run.statusText();
   if (p.run.failed()) s.status = "error: " + p.run.error();
   return s;

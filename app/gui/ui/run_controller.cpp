@@ -59,13 +59,10 @@ bool RunController::start(const Grid& world, Point start, Point goal) {
     if (!described) throw std::invalid_argument("unknown planner '" + config_.plannerId + "'");
     if (!described->supports(world.connectivity()))
       throw std::invalid_argument("needs 8-connected grids (set Moves to 8)");
-    planner_ = described->make();
-    planner_->setRecordEvents(true);
-    nav_ = std::make_unique<Navigator>(world, start, goal, *planner_, config_.searchOptions(),
-                                       config_.navigatorOptions());
+    session_ = std::make_unique<render::RunSession>(*described, world, start, goal, config_.searchOptions(),
+                                                    config_.navigatorOptions());
   } catch (const std::exception& e) {
-    nav_.reset();
-    planner_.reset();
+    session_.reset();
     error_ = e.what();
     failed_ = true;
     note("cannot start " + displayName() + ": " + error_);
@@ -89,17 +86,11 @@ bool RunController::guarded(F&& action) {
   }
 }
 
-void RunController::touch() { revision_ = render::nextSceneRevision(); }
-
 void RunController::stop() {
-  touch();
-  nav_.reset();
-  planner_.reset();
+  revision_ = render::nextSceneRevision();
+  session_.reset();
   failed_ = false;
   error_.clear();
-  updated_.clear();
-  plan_.clear();
-  planDirty_ = true;
   log_.clear();
   perSearch_.clear();
   hasLastStep_ = false;
@@ -108,34 +99,34 @@ void RunController::stop() {
 
 std::string RunController::statusText() const {
   if (failed_) return "error";
-  if (!nav_) return "ready";
-  std::string s = !nav_->previousPlan().empty() ? std::string("repairing") : std::string(phaseName(nav_->phase()));
-  if (const std::string live = planner_->liveText(); !live.empty()) s += ", " + live;
-  return s;
+  if (!session_) return "ready";
+  return session_->statusText();
 }
 
 void RunController::step(Granularity g) {
   if (done()) return;
-  const uint64_t moves = nav_->moves();
-  const NavPhase phase = nav_->phase();
+  const uint64_t moves = session_->navigator().moves();
+  const NavPhase phase = session_->navigator().phase();
   guarded([&] {
-    if (g == Granularity::Expansion) nav_->stepExpansion();
-    else nav_->stepMove();
+    session_->step(g == Granularity::Expansion ? render::StepSize::Expansion : render::StepSize::Move);
     return true;
   });
   ++steps_;
   afterStep(moves, phase);
 }
 
-void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
-  touch();
-  if (!nav_) return;
-  const std::vector<Event> events = planner_->takeEvents();
+void RunController::countSearches(const std::vector<Event>& events) {
   for (const Event& e : events) {
     if (e.type == EventType::SearchStarted) perSearch_.push_back(0.0f);
     if (e.type == EventType::Expanded && !perSearch_.empty()) perSearch_.back() += 1.0f;
-    if (e.cell != kNoCell) updated_.push_back(e.cell);
   }
+}
+
+void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
+  if (!session_) return;
+  const Navigator& nav = session_->navigator();
+  const std::vector<Event>& events = session_->lastEvents();
+  countSearches(events);
   if (!events.empty()) {
     // The line to highlight: the step's last event other than the Generated
     // ones that trail every expansion (those only when nothing else happened).
@@ -148,28 +139,27 @@ void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
     hasLastStep_ = true;
   }
   if (narrate_) narrateEvents(events);
-  if (nav_->moves() > movesBefore) {
+  if (nav.moves() > movesBefore) {
     lastStep_ = StepKind::Moved;
     hasLastStep_ = true;
-    updated_.push_back(nav_->trueWorld().index(nav_->agent()));
     if (narrate_) {
       char buf[128];
       std::snprintf(buf, sizeof buf, "agent moves to %s (move %llu, cost so far %s)",
-                    cellText(nav_->trueWorld().index(nav_->agent())).c_str(),
-                    static_cast<unsigned long long>(nav_->moves()), render::formatValue(nav_->result().cost).c_str());
+                    cellText(nav.trueWorld().index(nav.agent())).c_str(),
+                    static_cast<unsigned long long>(nav.moves()), render::formatValue(nav.result().cost).c_str());
       note(buf);
     }
   }
-  if (nav_->phase() != phaseBefore && nav_->done()) {
-    const NavigationResult r = nav_->result();
+  if (nav.phase() != phaseBefore && nav.done()) {
+    const NavigationResult r = nav.result();
     char buf[200];
-    if (nav_->phase() == NavPhase::Reached)
+    if (nav.phase() == NavPhase::Reached)
       std::snprintf(buf, sizeof buf, "goal reached: %llu moves, cost %s, %llu expansions in %llu searches",
                     static_cast<unsigned long long>(r.moves), render::formatValue(r.cost).c_str(),
                     static_cast<unsigned long long>(r.expanded), static_cast<unsigned long long>(r.searches));
-    else if (nav_->phase() == NavPhase::Unreachable)
+    else if (nav.phase() == NavPhase::Unreachable)
       std::snprintf(buf, sizeof buf, "the goal is unreachable: %llu moves made", static_cast<unsigned long long>(r.moves));
-    else if (planner_->status() == Status::WorkBound)
+    else if (session_->planner().status() == Status::WorkBound)
       std::snprintf(buf, sizeof buf, "gave up: the search hit its work bound (max expansions %llu) after %llu moves",
                     static_cast<unsigned long long>(config_.searchOptions().maxExpansions),
                     static_cast<unsigned long long>(r.moves));
@@ -177,20 +167,21 @@ void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
       std::snprintf(buf, sizeof buf, "gave up after %llu moves", static_cast<unsigned long long>(r.moves));
     note(buf);
   }
-  planDirty_ = true;
 }
 
 const std::vector<Cell>& RunController::plan() const {
-  if (planDirty_) {
-    plan_ = nav_ ? nav_->plan() : std::vector<Cell>{};
-    planDirty_ = false;
-  }
-  return plan_;
+  static const std::vector<Cell> none;
+  return session_ ? session_->plan() : none;
+}
+
+const std::vector<Cell>& RunController::updated() const {
+  static const std::vector<Cell> none;
+  return session_ ? session_->updated() : none;
 }
 
 std::string RunController::cellText(Cell c) const {
-  if (!nav_ || c == kNoCell) return "-";
-  const Point p = nav_->trueWorld().point(c);
+  if (!session_ || c == kNoCell) return "-";
+  const Point p = session_->navigator().trueWorld().point(c);
   return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")";
 }
 
@@ -263,7 +254,8 @@ void RunController::narrateEvents(const std::vector<Event>& events) {
         break;
       case EventType::WorkBoundReached:
         flush();
-        note("gave up: the work bound of " + std::to_string(planner_->stats().expanded) + " expansions is spent");
+        note("gave up: the work bound of " + std::to_string(session_->planner().stats().expanded) +
+             " expansions is spent");
         break;
     }
   }
@@ -276,45 +268,44 @@ void RunController::note(std::string line) {
 }
 
 bool RunController::moveGoal(Point g) {
-  if (!nav_ || failed_) return false;
-  const NavPhase phase = nav_->phase();
-  const bool ok = guarded([&] { return nav_->setGoal(g); });
+  if (!session_ || failed_) return false;
+  const Navigator& nav = session_->navigator();
+  const NavPhase phase = nav.phase();
+  const bool ok = guarded([&] { return session_->moveGoal(g); });
   if (ok)
-    note("goal moved to " + cellText(nav_->trueWorld().index(g)) + ": " + displayName() +
-         " searches anew from the agent at " + cellText(nav_->trueWorld().index(nav_->agent())) +
+    note("goal moved to " + cellText(nav.trueWorld().index(g)) + ": " + displayName() +
+         " searches anew from the agent at " + cellText(nav.trueWorld().index(nav.agent())) +
          ", keeping what it has sensed");
-  afterStep(nav_->moves(), phase);
+  afterStep(nav.moves(), phase);
   return ok;
 }
 
 bool RunController::relocateAgent(Point s) {
-  if (!nav_ || failed_) return false;
-  const NavPhase phase = nav_->phase();
-  const bool ok = guarded([&] { return nav_->relocateAgent(s); });
+  if (!session_ || failed_) return false;
+  const Navigator& nav = session_->navigator();
+  const NavPhase phase = nav.phase();
+  const bool ok = guarded([&] { return session_->relocateAgent(s); });
   if (ok) {
     const PlannerInfo* info = findPlanner(config_.plannerId);
     const std::string how = info ? info->replanText() : "searches again from there";
-    note("agent put on " + cellText(nav_->trueWorld().index(s)) + " (a new trajectory): " + displayName() + " " + how);
+    note("agent put on " + cellText(nav.trueWorld().index(s)) + " (a new trajectory): " + displayName() + " " + how);
   }
-  afterStep(nav_->moves(), phase);  // moves restarted at 0: narrated as no move
+  afterStep(nav.moves(), phase);  // moves restarted at 0: narrated as no move
   return ok;
 }
 
-bool RunController::wouldRefuse(Point p) const {
-  return nav_ && (p == nav_->agent() || p == nav_->goal());
+void RunController::setTrueCell(Point p, bool blocked) {
+  if (!session_) return;
+  guarded([&] { return session_->setTrueCell(p, blocked); });
+  markWorldChanged();
+  countSearches(session_->lastEvents());
 }
 
-void RunController::setTrueCell(Point p, bool blocked) {
-  if (!nav_) return;
-  touch();
-  guarded([&] { return nav_->setTrueCell(p, blocked); });
+void RunController::setTrueCost(Point p, uint8_t cost) {
+  if (!session_) return;
+  guarded([&] { return session_->setTrueCost(p, cost); });
   markWorldChanged();
-  planDirty_ = true;
-  for (const Event& e : planner_->takeEvents()) {
-    if (e.type == EventType::SearchStarted) perSearch_.push_back(0.0f);
-    if (e.type == EventType::Expanded && !perSearch_.empty()) perSearch_.back() += 1.0f;
-    if (e.cell != kNoCell) updated_.push_back(e.cell);
-  }
+  countSearches(session_->lastEvents());
 }
 
 }  // namespace replan::ui

@@ -1,8 +1,8 @@
-// One planner run in the GUI: a planner from the registry driven by a
-// Navigator over a copy of the document's world, stepped by expansion or by
-// agent move, with what the panels show: cells touched by the last steps,
-// a narration of the events, the last step's kind (pseudo-code line) and the
-// expansions of every search.
+// One planner run in the GUI: the options the panels set (RunConfig), the
+// run itself (a render::RunSession, the same the exporter uses: stepping,
+// edits, counters, highlighted cells, the pane's scene), and what only the
+// panels show: a narration of the events, the last step's kind (pseudo-code
+// line), the expansions of every search, and a planner error ending the run.
 #pragma once
 
 #include <deque>
@@ -16,6 +16,7 @@
 #include "replan/navigator.h"
 #include "replan/planner.h"
 #include "replan/registry.h"
+#include "replan/render/run_session.h"
 
 namespace replan::ui {
 
@@ -51,8 +52,8 @@ class RunController {
   // or the navigator refuses (unknown id, start/goal blocked, ...).
   bool start(const Grid& world, Point start, Point goal);
   void stop();  // back to no run: the editor shows the plain map
-  bool active() const { return nav_ != nullptr; }
-  bool done() const { return !nav_ || failed_ || nav_->done(); }
+  bool active() const { return session_ != nullptr; }
+  bool done() const { return !session_ || failed_ || session_->done(); }
   bool failed() const { return failed_; }
   const std::string& error() const { return error_; }
   std::string statusText() const;
@@ -61,15 +62,15 @@ class RunController {
   // Clears the "updated" highlight (cells touched by the steps since); the app
   // calls it before every step, so a fast run highlights only its last step.
   void beginTick() {
-    updated_.clear();
-    touch();
+    if (session_) session_->clearUpdated();
   }
   void setNarrate(bool on) { narrate_ = on; }
 
   // True if blocking p would hit the agent's cell or the goal (refused by the navigator).
-  bool wouldRefuse(Point p) const;
+  bool wouldRefuse(Point p) const { return session_ && session_->wouldRefuse(p); }
   // Changes the run's true world (known world: the planner is told at once).
   void setTrueCell(Point p, bool blocked);
+  void setTrueCost(Point p, uint8_t cost);
   // The goal moved mid-run: the agent stays, keeps what it knows, and searches
   // anew toward g (a finished run continues). False if the run refuses.
   bool moveGoal(Point g);
@@ -79,10 +80,12 @@ class RunController {
   bool relocateAgent(Point s);
   void markWorldChanged() { lastStep_ = StepKind::WorldChanged; hasLastStep_ = true; }
 
-  const Navigator* navigator() const { return nav_.get(); }
-  const Planner* planner() const { return planner_.get(); }
-  NavigationResult result() const { return nav_ ? nav_->result() : NavigationResult{}; }
-  const std::vector<Cell>& updated() const { return updated_; }
+  // The run; nullptr before start() and after stop() or a failed start.
+  const render::RunSession* session() const { return session_.get(); }
+  const Navigator* navigator() const { return session_ ? &session_->navigator() : nullptr; }
+  const Planner* planner() const { return session_ ? &session_->planner() : nullptr; }
+  NavigationResult result() const { return session_ ? session_->navigator().result() : NavigationResult{}; }
+  const std::vector<Cell>& updated() const;
   const std::vector<Cell>& plan() const;  // the navigator's remaining plan, cached until the next step
   const std::deque<std::string>& log() const { return log_; }
   void note(std::string line);
@@ -92,32 +95,28 @@ class RunController {
   uint64_t stepsTaken() const { return steps_; }
   // Changes whenever what the pane draws from this run may have changed
   // (render::GridScene::revision).
-  uint64_t revision() const { return revision_; }
+  uint64_t revision() const { return session_ ? session_->revision() : revision_; }
 
  private:
   void afterStep(uint64_t movesBefore, NavPhase phaseBefore);
-  void touch();
-  // Runs a navigator call; an exception ends the run with its message.
+  void countSearches(const std::vector<Event>& events);
+  // Runs a session call; an exception ends the run with its message.
   template <class F>
   bool guarded(F&& action);
   void narrateEvents(const std::vector<Event>& events);
   std::string cellText(Cell c) const;
 
   RunConfig config_;
-  std::unique_ptr<Planner> planner_;
-  std::unique_ptr<Navigator> nav_;
+  std::unique_ptr<render::RunSession> session_;
   bool failed_ = false;
   std::string error_;
   bool narrate_ = true;
-  std::vector<Cell> updated_;
-  mutable std::vector<Cell> plan_;
-  mutable bool planDirty_ = true;
   std::deque<std::string> log_;
   std::vector<float> perSearch_;
   StepKind lastStep_ = StepKind::SearchStarted;
   bool hasLastStep_ = false;
   uint64_t steps_ = 0;
-  uint64_t revision_ = 0;
+  uint64_t revision_ = 0;  // while there is no session
 };
 
 
