@@ -27,12 +27,13 @@ class RunSession::Change {
 };
 
 RunSession::RunSession(const PlannerInfo& info, const Grid& world, Point start, Point goal, SearchOptions search,
-                       NavigatorOptions options, std::vector<WorldChange> changes)
-    : info_(info), planner_(info.make()), script_(std::move(changes)), updated_(world.cellCount()) {
+                       NavigatorOptions options, std::vector<WorldChange> changes, RunMode mode)
+    : info_(info), mode_(mode), planner_(info.make()), script_(std::move(changes)), updated_(world.cellCount()) {
   if (!planner_) throw std::invalid_argument("planner " + info.id + " cannot be created");
   if (!info.supports(world.connectivity())) throw std::invalid_argument(info.name + " needs 8-connected grids");
   planner_->setRecordEvents(true);
   options.keepPlanWhileReplanning = true;  // drawn dimmed while the planner repairs
+  if (mode_ == RunMode::Search) options.knownWorld = true;
   nav_ = std::make_unique<Navigator>(world, start, goal, *planner_, search, options);
   Change change(*this);
   applyDueChanges();
@@ -43,7 +44,7 @@ RunSession::~RunSession() = default;
 void RunSession::step(StepSize size) {
   if (done()) return;
   Change change(*this);
-  if (hook_) {
+  if (hook_ || mode_ == RunMode::Search) {  // Search: a whole-search step would go on to move
     unitsUntil(size);
     return;
   }
@@ -144,7 +145,12 @@ bool RunSession::relocateAgent(Point s) {
 
 RunCounters RunSession::counters() const {
   const NavigationResult r = nav_->result();
-  return {r.expanded, r.searches, r.moves, r.cost, r.planningMillis};
+  RunCounters c{r.expanded, r.searches, r.moves, r.cost, r.planningMillis};
+  if (mode_ == RunMode::Search) {
+    const double cost = done() ? planner_->pathCost() : kInf;
+    c.cost = cost < kInf ? cost : 0.0;
+  }
+  return c;
 }
 
 void RunSession::clearUpdated() {
@@ -154,7 +160,10 @@ void RunSession::clearUpdated() {
 }
 
 std::string RunSession::statusText() const {
-  std::string s = !nav_->previousPlan().empty() ? std::string("repairing") : std::string(phaseName(nav_->phase()));
+  std::string s = !nav_->previousPlan().empty()    ? std::string("repairing")
+                  : mode_ == RunMode::Navigate     ? std::string(phaseName(nav_->phase()))
+                  : nav_->phase() == NavPhase::Planning ? std::string("searching")
+                                                   : std::string(statusName(planner_->status()));
   if (const std::string live = planner_->liveText(); !live.empty()) s += ", " + live;
   return s;
 }
@@ -176,8 +185,10 @@ GridScene RunSession::scene() const {
   s.planner = planner_.get();
   s.start = nav.start();
   s.goal = nav.goal();
-  s.agent = nav.agent();
-  s.trail = nav.trail();
+  if (mode_ == RunMode::Navigate) {
+    s.agent = nav.agent();
+    s.trail = nav.trail();
+  }
   s.plan = plan();
   s.previousPlan = nav.previousPlan();
   s.updated = updated_.cells();

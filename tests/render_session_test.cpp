@@ -134,3 +134,40 @@ TEST_CASE("the work hook sees every expansion and may change the world at one", 
   const std::vector<Cell>& trail = run.navigator().trail();
   CHECK(std::find(trail.begin(), trail.end(), g.index(10, 10)) == trail.end());
 }
+
+TEST_CASE("a search-only run ends with the search, never moves, and searches again after an edit", "[render][session]") {
+  Grid g(14, 9, Connectivity::Eight);
+  for (int y = 0; y < 7; ++y) g.setBlocked(Point{6, y}, true);
+  const Point start{1, 1}, goal{12, 1};
+  RunSession run(*findPlanner("astar"), g, start, goal, {}, unknownWorld(), {}, render::RunMode::Search);
+  CHECK(run.navigator().options().knownWorld);  // a search sees the whole map
+  CHECK(run.statusText() == "searching");
+  for (int i = 0; i < 10000 && !run.done(); ++i) run.step(StepSize::Expansion);
+  REQUIRE(run.done());
+
+  auto fresh = makePlanner("astar");
+  fresh->reset({&g, start, goal, {}});
+  fresh->run();
+  const render::RunCounters c = run.counters();
+  CHECK(c.expansions == fresh->stats().expanded);
+  CHECK(c.cost == Approx(fresh->pathCost()));
+  CHECK(c.moves == 0);
+  CHECK(run.statusText() == "found");
+  const render::GridScene s = run.scene();
+  CHECK_FALSE(s.agent);
+  CHECK(s.trail.empty());
+  REQUIRE_FALSE(s.plan.empty());
+  CHECK(s.plan.front() == g.index(start));
+  CHECK(s.plan.back() == g.index(goal));
+
+  run.step(StepSize::ToEnd);  // done: nothing happens
+  CHECK(run.counters().expansions == c.expansions);
+  REQUIRE(run.setTrueCell({6, 7}, true));  // the gap the path went through: one row lower remains
+  CHECK_FALSE(run.done());
+  run.step(StepSize::ToEnd);
+  REQUIRE(run.done());
+  CHECK(run.counters().searches == c.searches + 1);
+  CHECK(run.counters().cost > c.cost);
+  CHECK(run.navigator().agent() == start);
+  CHECK(run.navigator().moves() == 0);
+}

@@ -24,6 +24,14 @@
 
 namespace replan::render {
 
+enum class RunMode : uint8_t {
+  Navigate,  // the agent walks to the goal (NavigatorOptions: known or unknown world)
+  // The planner's search only, on the known world: the run is done when the
+  // search ends and the agent never moves; an edit or a goal or start move
+  // searches again (repairs, for the incremental planners).
+  Search,
+};
+
 // How far one step() goes.
 enum class StepSize : uint8_t {
   Expansion,  // until the planner expands once more or the agent moves once (Navigator::stepExpansion)
@@ -35,7 +43,7 @@ struct RunCounters {
   uint64_t expansions = 0;  // over the whole run, goal moves and relocations included
   uint64_t searches = 0;    // the first search and every replan or repair
   uint64_t moves = 0;       // since the start or the last relocation
-  double cost = 0.0;        // trajectory cost in the true world, since the same
+  double cost = 0.0;        // trajectory cost in the true world, since the same (Search: the path's cost)
   double planningMillis = 0.0;  // wall time inside the planner (differs run to run)
 };
 
@@ -51,14 +59,16 @@ class RunSession {
   // changes due before the first move. Throws std::invalid_argument if the
   // planner does not support the grid's connectivity or start/goal are bad.
   RunSession(const PlannerInfo& info, const Grid& world, Point start, Point goal, SearchOptions search = {},
-             NavigatorOptions options = {}, std::vector<WorldChange> changes = {});
+             NavigatorOptions options = {}, std::vector<WorldChange> changes = {},
+             RunMode mode = RunMode::Navigate);
   RunSession(const RunSession&) = delete;
   RunSession& operator=(const RunSession&) = delete;
   ~RunSession();
 
   // No-op when done. Scripted changes apply as soon as their move is made.
   void step(StepSize size = StepSize::Expansion);
-  bool done() const { return nav_->done(); }
+  bool done() const { return nav_->done() || (mode_ == RunMode::Search && nav_->phase() != NavPhase::Planning); }
+  RunMode mode() const { return mode_; }
   void setWorkHook(WorkHook hook) { hook_ = std::move(hook); }
 
   // --- edits during the run (also after it ended) ---------------------------
@@ -103,6 +113,7 @@ class RunSession {
   void touch();
 
   const PlannerInfo& info_;
+  RunMode mode_;
   std::unique_ptr<Planner> planner_;
   std::unique_ptr<Navigator> nav_;
   WorldChangeScript script_;
