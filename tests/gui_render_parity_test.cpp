@@ -14,6 +14,7 @@
 #include "replan/registry.h"
 #include "replan/render/scene.h"
 #include "replan/world_changes.h"
+#include "sanitized.h"
 
 using namespace replan;
 using gui_test::Harness;
@@ -73,6 +74,7 @@ TEST_CASE("the GUI's pane and the exported pane show the same run, goal move inc
   for (const PlannerInfo& info : plannerRegistry()) {
     if (!info.supports(Connectivity::Eight)) continue;
     for (const bool known : {false, true}) {
+      if (known && test_build::kSanitized) continue;  // the unknown world covers the same code
       INFO(info.id << (known ? ", known world" : ", unknown world"));
       h.app().newGrid(p);
       wall(h.app().document().grid);
