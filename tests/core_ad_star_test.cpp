@@ -75,7 +75,7 @@ TEST_CASE("ad-star: the descriptor") {
   CHECK(info->kind == PlannerKind::Dynamic);
   CHECK(info->optimality == Optimality::Bounded);
   CHECK(info->optimalityBound == "epsilon");
-  CHECK(info->capabilities == (kCapIncremental | kCapHasRhs | kCapAnytime));
+  CHECK(info->capabilities == (kCapIncremental | kCapHasRhs | kCapAnytime | kCapTerrain));
   REQUIRE(info->params.size() == 2);
   CHECK(info->params[0].id == "epsilon");
   CHECK(info->params[1].id == "epsilon-step");

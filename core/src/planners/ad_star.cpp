@@ -25,10 +25,22 @@
 // Significant changes (the paper leaves the test open: "if significant edge
 // cost changes were observed, increase eps or replan from scratch"): since
 // the last search a cell became blocked on its path (or on a corner that one
-// of its diagonal moves passes), or more than max(32, cells / 64) cells
-// changed. The old solution is then gone and the repair may have to search
-// widely; a large eps keeps that search short, and the schedule improves the
-// detour again as the agent walks on.
+// of its diagonal moves passes), the terrain made that path dearer than eps0
+// times what it cost (eps0 = SearchOptions::epsilon), or more than
+// max(32, cells / 64) cells changed. The old solution is then gone, or as
+// good as gone (outside even the loosest bound the schedule starts from), and
+// the repair may have to search widely; a large eps keeps that search short,
+// and the schedule improves the detour again as the agent walks on. A smaller
+// rise on the path, or any cheaper cell, is not significant: the repair runs
+// at the current eps, whose bound it keeps (a navigator on terrain it has not
+// sensed finds cells dearer than believed all the time; resetting eps for
+// each would keep AD* at eps0).
+//
+// Weighted terrain (Grid::cost): edge costs from the padded copy of the cell
+// costs (fixed_cost.h), h scaled by hScale_, the smallest cell cost seen since
+// initialize(); a change that makes a cheaper cell lowers it, sets k_m = 0 and
+// re-keys OPEN, so the keys stay lower bounds (states in INCONS get keys when
+// they are merged). A cost change updates the edges it touches as a wall does.
 //
 // The moving agent, as in D* Lite (the paper's version for a moving robot):
 // moveStart() records the new start; the next search or change adds
@@ -126,7 +138,7 @@ class AdStarPlanner final : public Planner {
   void mergeIncons();
   void rekeyOpen(bool overOnly);
   void finish();
-  bool breaksPath(const std::vector<Cell>& oldPath) const;
+  FixedCost walkCost(const std::vector<Cell>& cells) const;
   FixedCost lowestRhs(uint32_t s) const;
   Priority keyOf(uint32_t p) const;
   FixedCost hOf(uint32_t p) const;  // to s_last, the start the keys were computed for
@@ -134,7 +146,14 @@ class AdStarPlanner final : public Planner {
     return eps_ == 1.0 ? h : static_cast<FixedCost>(std::floor(static_cast<double>(h) * eps_));
   }
   double hView(uint32_t p) const;  // to the current start
-  double value(FixedCost c) const { return euclidean_ ? search::approxValue(c) : search::movesValue(c); }
+  double value(FixedCost c) const {
+    return euclidean_ ? search::approxValue(c) : grid_.weighted ? search::terrainValue(c) : search::movesValue(c);
+  }
+  // The heuristic for an offset in the grid's units (scaled by hScale_ on terrain).
+  FixedCost hBetween(int dx, int dy) const {
+    if (grid_.weighted) return search::terrainHeuristic(heuristic_, dx, dy) * hScale_;
+    return search::fixedHeuristic(heuristic_, dx, dy);
+  }
   // k1 holds eps * h and k_m, sums of no fixed numbers of moves: shown approximately.
   static double keyValue(uint64_t k1) { return search::approxValue(FixedCost(k1)); }
   void generated(uint32_t p, Priority k);
@@ -150,7 +169,11 @@ class AdStarPlanner final : public Planner {
     for (unsigned d = 0; d < grid_.dirCount; ++d) mask |= unsigned(fr[grid_.offset[d]]) << d;
     return grid_.eight ? kLegalMoves8[mask] : mask;
   }
-  static FixedCost moveCost(unsigned d) { return d < 4 ? search::kStraight : search::kDiagonal; }
+  // The cost of the legal move p -> p + offset[d].
+  FixedCost moveCost(uint32_t p, unsigned d) const {
+    if (grid_.weighted) return grid_.terrainMoveCost(static_cast<int32_t>(p), d);
+    return d < 4 ? search::kStraight : search::kDiagonal;
+  }
 
   FixedCost g(uint32_t p) const { return st_[p].stamp == epoch_ ? st_[p].g : kFixedInf; }
   FixedCost rhs(uint32_t p) const { return st_[p].stamp == epoch_ ? st_[p].rhs : kFixedInf; }
@@ -169,6 +192,7 @@ class AdStarPlanner final : public Planner {
   search::PaddedGrid grid_;
   std::array<uint8_t, 8> order_{};  // SearchOptions::order as Dir indices
   Heuristic heuristic_ = Heuristic::Octile;
+  int hScale_ = 1;  // weighted grids: h is scaled by this lower bound on every cell's cost
   bool euclidean_ = false;
   bool deep_ = true;  // SearchOptions::tieBreak == LargerG
   std::vector<Node> st_;
@@ -244,6 +268,7 @@ void AdStarPlanner::initialize() {
   heuristic_ = problem_.options.heuristicFor(grid);
   if (!isAdmissible(heuristic_, grid.connectivity())) heuristic_ = Heuristic::Zero;
   euclidean_ = heuristic_ == Heuristic::Euclidean;
+  hScale_ = grid_.minCost;
   deep_ = problem_.options.tieBreak == TieBreak::LargerG;
 
   const size_t n = grid_.cells();
@@ -301,7 +326,7 @@ double AdStarPlanner::nextEpsilon() const {
 void AdStarPlanner::syncStart() {
   const Point s = problem_.start;
   if (s == keyedStart_) return;
-  km_ += inflate(search::fixedHeuristic(heuristic_, s.x - keyedStart_.x, s.y - keyedStart_.y));
+  km_ += inflate(hBetween(s.x - keyedStart_.x, s.y - keyedStart_.y));
   keyedStart_ = s;
   startP_ = padded(s);
   if (km_ > kFixedInf / 8) {  // far from overflowing, but never closer
@@ -312,11 +337,12 @@ void AdStarPlanner::syncStart() {
 
 FixedCost AdStarPlanner::hOf(uint32_t p) const {
   const int y = grid_.rowOf(static_cast<int32_t>(p)), x = int(p) - y * grid_.stride;
-  return search::fixedHeuristic(heuristic_, x - 1 - keyedStart_.x, y - 1 - keyedStart_.y);
+  return hBetween(x - 1 - keyedStart_.x, y - 1 - keyedStart_.y);
 }
 
 double AdStarPlanner::hView(uint32_t p) const {
   const int y = grid_.rowOf(static_cast<int32_t>(p)), x = int(p) - y * grid_.stride;
+  if (grid_.weighted) return value(hBetween(x - 1 - problem_.start.x, y - 1 - problem_.start.y));
   return heuristicValue(heuristic_, x - 1 - problem_.start.x, y - 1 - problem_.start.y);
 }
 
@@ -361,7 +387,7 @@ FixedCost AdStarPlanner::lowestRhs(uint32_t s) const {
   const unsigned legal = legalMoves(s);
   FixedCost best = kFixedInf;
   for (unsigned d = 0; d < grid_.dirCount; ++d)
-    if ((legal >> d) & 1u) best = std::min(best, plus(g(s + uint32_t(grid_.offset[d])), moveCost(d)));
+    if ((legal >> d) & 1u) best = std::min(best, plus(g(s + uint32_t(grid_.offset[d])), moveCost(s, d)));
   return best;
 }
 
@@ -430,8 +456,9 @@ void AdStarPlanner::expand(uint32_t u) {
       const uint32_t s = u + uint32_t(grid_.offset[d]);
       if (s == goalP_) continue;
       Node& ns = touch(s);
-      if (gu + moveCost(d) < ns.rhs) {
-        ns.rhs = gu + moveCost(d);
+      const FixedCost via = gu + moveCost(u, d);
+      if (via < ns.rhs) {
+        ns.rhs = via;
         updateState(s);
       }
     }
@@ -444,7 +471,7 @@ void AdStarPlanner::expand(uint32_t u) {
       const unsigned d = order_[i];
       if (!((legal >> d) & 1u)) continue;
       const uint32_t s = u + uint32_t(grid_.offset[d]);
-      if (s == goalP_ || rhs(s) != gOld + moveCost(d)) continue;
+      if (s == goalP_ || rhs(s) != gOld + moveCost(u, d)) continue;
       touch(s).rhs = lowestRhs(s);
       updateState(s);
     }
@@ -459,13 +486,7 @@ void AdStarPlanner::finish() {
   if (!found) return emit(EventType::NoPath, kNoCell);
   if (!recordEvents_) return;
   ensurePath();
-  FixedCost cost = 0;
-  for (size_t k = walkBegin_ + 1; k < walk_.size(); ++k) {
-    const Cell a = walk_[k - 1], b = walk_[k];
-    cost += (a % grid_.width == b % grid_.width || a / grid_.width == b / grid_.width) ? search::kStraight
-                                                                                     : search::kDiagonal;
-  }
-  const double c = walk_.empty() ? kInf : value(cost);
+  const double c = walk_.empty() ? kInf : value(walkCost({walk_.begin() + std::ptrdiff_t(walkBegin_), walk_.end()}));
   emit(EventType::SolutionImproved, toUser(goalP_), c, eps_);
   emit(EventType::PathFound, toUser(goalP_), c);
 }
@@ -545,7 +566,7 @@ uint32_t AdStarPlanner::bestNeighbour(uint32_t cur, FixedCost& best) const {
   for (unsigned i = 0; i < grid_.dirCount; ++i) {
     const unsigned d = order_[i];
     if (!((legal >> d) & 1u)) continue;
-    const FixedCost c = plus(g(cur + uint32_t(grid_.offset[d])), moveCost(d));
+    const FixedCost c = plus(g(cur + uint32_t(grid_.offset[d])), moveCost(cur, d));
     if (c < best) {
       best = c;
       next = cur + uint32_t(grid_.offset[d]);
@@ -639,19 +660,22 @@ void AdStarPlanner::moveStart(Point s) {
   forgetPath();
 }
 
-// True if a move of the old path is no longer legal on our (updated) grid.
-bool AdStarPlanner::breaksPath(const std::vector<Cell>& oldPath) const {
-  for (size_t k = 0; k < oldPath.size(); ++k) {
-    const uint32_t b = toPadded(oldPath[k]);
-    if (!grid_.free[b]) return true;
+// The cost of a chain of moves on our copy of the grid; infinite if a move
+// is not legal (a cell blocked on it, or on a corner a diagonal passes).
+FixedCost AdStarPlanner::walkCost(const std::vector<Cell>& cells) const {
+  FixedCost total = 0;
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const uint32_t b = toPadded(cells[k]);
+    if (!grid_.free[b]) return kFixedInf;
     if (k == 0) continue;
-    const uint32_t a = toPadded(oldPath[k - 1]);
+    const uint32_t a = toPadded(cells[k - 1]);
     const unsigned legal = legalMoves(a);
-    bool ok = false;
-    for (unsigned d = 0; d < grid_.dirCount; ++d) ok = ok || (a + uint32_t(grid_.offset[d]) == b && ((legal >> d) & 1u));
-    if (!ok) return true;
+    unsigned d = 0;
+    while (d < grid_.dirCount && !(a + uint32_t(grid_.offset[d]) == b && ((legal >> d) & 1u))) ++d;
+    if (d == grid_.dirCount) return kFixedInf;
+    total += moveCost(a, d);
   }
-  return false;
+  return total;
 }
 
 // The edge updates of the main loop: UpdateState(u) for every u whose edges
@@ -660,7 +684,7 @@ bool AdStarPlanner::breaksPath(const std::vector<Cell>& oldPath) const {
 void AdStarPlanner::cellsChanged(std::span<const Cell> cells) {
   if (status_ == Status::Idle || problem_.grid == nullptr || outside_) return;
   const Grid& grid = *problem_.grid;
-  if (!grid_.sameShape(grid)) {  // a new map: start over at eps0
+  if (!grid_.sameShape(grid) || grid.unitCosts() == grid_.weighted) {  // a new map, or terrain came or went: start over at eps0
     initialize();
     status_ = Status::Searching;
     significant_ = true;
@@ -668,18 +692,37 @@ void AdStarPlanner::cellsChanged(std::span<const Cell> cells) {
   }
   syncStart();
   std::vector<uint32_t> flipped;
-  for (Cell c : cells)
-    if (grid_.inside(c) && grid_.free[toPadded(c)] != (grid.blocked(c) ? 0 : 1)) flipped.push_back(toPadded(c));
+  for (Cell c : cells) {
+    if (!grid_.inside(c)) continue;
+    const uint32_t p = toPadded(c);
+    if (grid_.free[p] != (grid.blocked(c) ? 0 : 1) || (grid_.weighted && grid_.weight[p] != grid.cost(c)))
+      flipped.push_back(p);
+  }
   if (flipped.empty()) return;
   std::sort(flipped.begin(), flipped.end());
   flipped.erase(std::unique(flipped.begin(), flipped.end()), flipped.end());
 
   const std::vector<Cell> oldPath = status_ == Status::Found ? path() : std::vector<Cell>{};
+  const FixedCost before = walkCost(oldPath);
   forgetPath();
-  for (uint32_t p : flipped) grid_.free[p] ^= 1;
+  for (uint32_t p : flipped) grid_.update(grid, toUser(p));
   changedSinceSearch_ += flipped.size();
   const size_t many = std::max<size_t>(32, static_cast<size_t>(grid_.width) * static_cast<size_t>(grid_.height) / 64);
-  if (changedSinceSearch_ > many || breaksPath(oldPath)) significant_ = true;
+  if (!oldPath.empty() && before != kFixedInf) {
+    const FixedCost after = walkCost(oldPath);
+    if (after == kFixedInf || static_cast<double>(after) > firstEpsilon() * static_cast<double>(before)) significant_ = true;
+  }
+  if (changedSinceSearch_ > many) significant_ = true;
+  if (grid_.weighted) {
+    // A heuristic scaled by more than the new smallest cost would overestimate:
+    // lower the scale and re-key OPEN (k_m restarts at 0 with the new keys).
+    grid_.minCost = grid.minCost();
+    if (grid_.minCost < hScale_) {
+      hScale_ = grid_.minCost;
+      km_ = 0;
+      rekeyOpen(false);
+    }
+  }
 
   std::vector<uint32_t> affected;
   for (uint32_t p : flipped) {
@@ -705,7 +748,7 @@ PlannerInfo describeAdStar() {
   info.kind = PlannerKind::Dynamic;
   info.optimality = Optimality::Bounded;
   info.optimalityBound = "epsilon";
-  info.capabilities = kCapIncremental | kCapHasRhs | kCapAnytime;
+  info.capabilities = kCapIncremental | kCapHasRhs | kCapAnytime | kCapTerrain;
   info.summary = "anytime D* Lite: an eps-bounded path at once, improved as the agent moves; eps rises again after big changes";
   info.params = {epsilonParam(), epsilonStepParam()};
   PseudoCodeBuilder b("AD*");

@@ -31,6 +31,13 @@
 // path known"), and a RAISE state puts itself back on OPEN at most once per
 // expansion (the paper's repeated INSERT(X, h(X)) changes nothing).
 //
+// Weighted terrain (Grid::cost): the edge costs of grid.h, exact integers
+// from the padded copy of the cell costs (fixed_cost.h). D* has no heuristic,
+// so a cost change is only a changed edge: MODIFY-COST puts the CLOSED ends
+// of every edge whose cost went up or down back on OPEN, as for a wall (a
+// dearer edge reaches the states pointing through it as a RAISE, a cheaper
+// one spreads as a LOWER). A grid that gains or loses terrain starts again.
+//
 // Counting (planner.h): every PROCESS-STATE is one expansion and one step();
 // every INSERT is one generation. Events: Expanded and Generated carry the
 // state's h as g (and h = 0: there is no heuristic).
@@ -64,8 +71,6 @@ inline FixedCost plus(FixedCost a, FixedCost b) { return a == kFixedInf || b == 
 
 // The direction back from a neighbour reached in direction d.
 constexpr uint8_t opposite(unsigned d) { return static_cast<uint8_t>(d < 4 ? d ^ 2u : 4 + ((d - 4) ^ 2u)); }
-
-inline double value(FixedCost c) { return search::movesValue(c); }
 
 class DStarPlanner final : public Planner {
  public:
@@ -145,14 +150,15 @@ class DStarPlanner final : public Planner {
   }
 
   // MODIFY-COST for every edge whose cost changed: a cell turning blocked or
-  // free changes the edges touching it and, 8-connected, the diagonals
-  // between its orthogonal neighbours, which pass its corner (their ends are
-  // ends of changed edges touching the cell too, so they put no further state
-  // on OPEN). Old costs come from our copy of the grid before it is updated.
+  // free, or changing its terrain cost, changes the edges touching it and,
+  // 8-connected, the diagonals between its orthogonal neighbours, which pass
+  // its corner or cross its 2x2 squares (their ends are ends of changed edges
+  // touching the cell too, so they put no further state on OPEN). Old costs
+  // come from our copy of the grid before it is updated.
   void cellsChanged(std::span<const Cell> cells) override {
     if (status_ == Status::Idle || problem_.grid == nullptr || outside_) return;
     const Grid& grid = *problem_.grid;
-    if (!grid_.sameShape(grid)) {
+    if (!grid_.sameShape(grid) || grid.unitCosts() == grid_.weighted) {
       initialize();
       seedGoal();
       status_ = Status::Searching;
@@ -162,7 +168,8 @@ class DStarPlanner final : public Planner {
     for (Cell c : cells) {
       if (!grid_.inside(c)) continue;
       const uint32_t p = toPadded(c);
-      if (grid_.free[p] != (grid.blocked(c) ? 0 : 1)) flipped.push_back(p);
+      if (grid_.free[p] != (grid.blocked(c) ? 0 : 1) || (grid_.weighted && grid_.weight[p] != grid.cost(c)))
+        flipped.push_back(p);
     }
     if (flipped.empty()) return;
     forgetPath();
@@ -185,7 +192,7 @@ class DStarPlanner final : public Planner {
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     std::vector<FixedCost> before(edges.size());
     for (size_t i = 0; i < edges.size(); ++i) before[i] = edgeCost(edges[i].first, edges[i].second);
-    for (uint32_t p : flipped) grid_.free[p] ^= 1;
+    for (uint32_t p : flipped) grid_.update(grid, toUser(p));
     for (size_t i = 0; i < edges.size(); ++i) {
       if (edgeCost(edges[i].first, edges[i].second) == before[i]) continue;
       modifyCost(edges[i].first);
@@ -200,7 +207,7 @@ class DStarPlanner final : public Planner {
     if (outside_) return noProblem();
     status_ = Status::Searching;
     forgetPath();
-    if (!grid_.sameShape(*problem_.grid)) {
+    if (!grid_.sameShape(*problem_.grid) || problem_.grid->unitCosts() == grid_.weighted) {
       initialize();
       emit(EventType::SearchStarted, toUser(goalP_));
       seedGoal();
@@ -324,7 +331,7 @@ class DStarPlanner final : public Planner {
     const FixedCost kOld = st_[x].rhs;
     open_.popTop(st_.data());  // t(X) = CLOSED
     const unsigned legal = legalMoves(x);
-    auto cost = [&](unsigned d) { return (legal >> d) & 1u ? moveCost(d) : kFixedInf; };
+    auto cost = [&](unsigned d) { return (legal >> d) & 1u ? moveCost(x, d) : kFixedInf; };
 
     if (kOld < h(x)) {
       // RAISE: a neighbour whose h is not above k_old may offer a cheaper route.
@@ -425,7 +432,7 @@ class DStarPlanner final : public Planner {
     const int32_t delta = int32_t(b) - int32_t(a);
     const unsigned legal = legalMoves(a);
     for (unsigned d = 0; d < grid_.dirCount; ++d)
-      if (grid_.offset[d] == delta) return (legal >> d) & 1u ? moveCost(d) : kFixedInf;
+      if (grid_.offset[d] == delta) return (legal >> d) & 1u ? moveCost(a, d) : kFixedInf;
     return kFixedInf;
   }
   unsigned legalMoves(uint32_t p) const {
@@ -435,7 +442,12 @@ class DStarPlanner final : public Planner {
     for (unsigned d = 0; d < grid_.dirCount; ++d) mask |= unsigned(fr[grid_.offset[d]]) << d;
     return grid_.eight ? kLegalMoves8[mask] : mask;
   }
-  static FixedCost moveCost(unsigned d) { return d < 4 ? search::kStraight : search::kDiagonal; }
+  // The cost of the legal move p -> p + offset[d].
+  FixedCost moveCost(uint32_t p, unsigned d) const {
+    if (grid_.weighted) return grid_.terrainMoveCost(static_cast<int32_t>(p), d);
+    return d < 4 ? search::kStraight : search::kDiagonal;
+  }
+  double value(FixedCost c) const { return grid_.weighted ? search::terrainValue(c) : search::movesValue(c); }
 
   bool isNew(uint32_t p) const { return st_[p].stamp != epoch_; }
   bool isOpen(uint32_t p) const { return !isNew(p) && st_[p].heapPos != IndexedHeap::kAbsent; }
@@ -472,10 +484,10 @@ PlannerInfo describeDStar() {
   info.name = "D*";
   info.kind = PlannerKind::Dynamic;
   info.optimality = Optimality::Optimal;
-  info.capabilities = kCapIncremental;
+  info.capabilities = kCapIncremental | kCapTerrain;
   info.summary =
       "Stentz's original D*: search from the goal; RAISE and LOWER waves repair h (cost to the goal) and the "
-      "back-pointers after changes; tag: NEW (untouched) / OPEN / CLOSED";
+      "back-pointers after wall and terrain cost changes; tag: NEW (untouched) / OPEN / CLOSED";
   info.cellFields = {{CellValue::G, "h"}, {CellValue::KeyK1, "k"}};
   PseudoCodeBuilder b("D* (Stentz 1994)");
   b.line("tag t(X): NEW (untouched), OPEN (on the OPEN list) or CLOSED (taken off it)")
