@@ -71,7 +71,14 @@ std::vector<test_worlds::World> weightedWorlds(int count, uint64_t seed) {
   return worlds;
 }
 
-void checkPlan(const Planner& p, const Grid& g, Point s, Point t) {
+// Jump and any-angle paths join cells by straight segments (terrain_oracle::segmentCost's rule).
+bool segmentPaths(const PlannerInfo& info) { return info.has(kCapAnyAngle) || info.has(kCapJumps); }
+
+bool validPlan(const Grid& g, const std::vector<Cell>& path, Point s, Point t, bool segments, double* cost) {
+  return segments ? terrain_oracle::validSegmentPath(g, path, s, t, cost) : terrain_oracle::validPath(g, path, s, t, cost);
+}
+
+void checkPlan(const Planner& p, const Grid& g, Point s, Point t, bool segments = false) {
   const double want = terrain_oracle::shortestCost(g, s, t);
   INFO(p.id() << " " << g.width() << "x" << g.height() << " conn " << int(g.connectivity()) << " minCost "
               << g.minCost() << " (" << s.x << "," << s.y << ") -> (" << t.x << "," << t.y << ")");
@@ -81,7 +88,7 @@ void checkPlan(const Planner& p, const Grid& g, Point s, Point t) {
   }
   REQUIRE(p.status() == Status::Found);
   double cost = -1;
-  REQUIRE(terrain_oracle::validPath(g, p.path(), s, t, &cost));
+  REQUIRE(validPlan(g, p.path(), s, t, segments, &cost));
   REQUIRE(near(cost, want));
   REQUIRE(near(p.pathCost(), want));
 }
@@ -93,9 +100,7 @@ TEST_CASE("every planner that runs on terrain keeps its descriptor's promise on 
   const auto planners = terrainPlanners();
   REQUIRE(planners.size() >= 6);
   for (const PlannerInfo* info : planners) {
-    const bool segments = info->has(kCapAnyAngle) || info->has(kCapJumps);
-    // Segment paths need a terrain rule for straight lines; none is claimed yet.
-    REQUIRE_FALSE(segments);
+    const bool segments = segmentPaths(*info);
     size_t checked = 0;
     for (const auto& w : worlds) {
       if (!info->supports(w.grid.connectivity())) continue;
@@ -107,8 +112,8 @@ TEST_CASE("every planner that runs on terrain keeps its descriptor's promise on 
       else p->run();
       if (p->status() == Status::WorkBound) continue;
       ++checked;
-      if (cheapestOnTerrain(*info)) {
-        checkPlan(*p, w.grid, w.start, w.goal);
+      if (cheapestOnTerrain(*info) && !info->has(kCapAnyAngle)) {
+        checkPlan(*p, w.grid, w.start, w.goal, segments);
         continue;
       }
       const double want = terrain_oracle::shortestCost(w.grid, w.start, w.goal);
@@ -119,8 +124,15 @@ TEST_CASE("every planner that runs on terrain keeps its descriptor's promise on 
       }
       REQUIRE(p->status() == Status::Found);
       double cost = -1;
-      REQUIRE(terrain_oracle::validPath(w.grid, p->path(), w.start, w.goal, &cost));
+      REQUIRE(validPlan(w.grid, p->path(), w.start, w.goal, segments, &cost));
       REQUIRE(near(p->pathCost(), cost));  // priced by the terrain, cost-blind or not
+      if (info->has(kCapAnyAngle)) {
+        // Straight segments may beat every grid path, never the cheapest cells' straight line.
+        const double dx = w.goal.x - w.start.x, dy = w.goal.y - w.start.y;
+        REQUIRE(cost >= w.grid.minCost() * std::sqrt(dx * dx + dy * dy) - 1e-9);
+        if (info->has(kCapTerrain)) REQUIRE(cost <= want * (1 + 1e-9) + 1e-9);  // the grid's optimum at most
+        continue;
+      }
       REQUIRE(cost >= want - 1e-9);
       if (info->has(kCapTerrain) && info->optimality == Optimality::Bounded)
         REQUIRE(cost <= boundOf(*info) * want + 1e-9);
@@ -182,7 +194,7 @@ TEST_CASE("dynamic terrain planners replan after random cost changes to what a f
       auto p = makePlanner(id);
       p->reset({&g, s, w0.goal, {}});
       runToTheEnd(*p);
-      checkPlan(*p, g, s, w0.goal);
+      checkPlan(*p, g, s, w0.goal, segmentPaths(*info));
       for (int round = 0; round < 8; ++round) {
         std::vector<Cell> changed;
         const int n = 1 + rng.below(6);
@@ -204,7 +216,7 @@ TEST_CASE("dynamic terrain planners replan after random cost changes to what a f
         p->cellsChanged(changed);
         p->replan();
         runToTheEnd(*p);
-        checkPlan(*p, g, s, w0.goal);
+        checkPlan(*p, g, s, w0.goal, segmentPaths(*info));
       }
     }
   }
@@ -220,7 +232,7 @@ TEST_CASE("a rising and falling smallest cost keeps the incremental heuristic ad
     auto p = makePlanner(id);
     p->reset({&g, s, t, {}});
     runToTheEnd(*p);
-    checkPlan(*p, g, s, t);
+    checkPlan(*p, g, s, t, segmentPaths(*info));
     std::vector<Cell> changed;
     for (int x = 0; x < 12; ++x) {  // a cheap road along the bottom row
       g.setCost(Point{x, 5}, 1);
@@ -229,19 +241,19 @@ TEST_CASE("a rising and falling smallest cost keeps the incremental heuristic ad
     p->cellsChanged(changed);
     p->replan();
     runToTheEnd(*p);
-    checkPlan(*p, g, s, t);
+    checkPlan(*p, g, s, t, segmentPaths(*info));
     for (Cell c : changed) g.setCost(c, 40);  // and it gets dear
     p->cellsChanged(changed);
     p->replan();
     runToTheEnd(*p);
-    checkPlan(*p, g, s, t);
+    checkPlan(*p, g, s, t, segmentPaths(*info));
     for (Cell c = 0; c < g.cellCount(); ++c) g.setCost(c, 1);  // back to a unit grid
     std::vector<Cell> all(static_cast<size_t>(g.cellCount()));
     for (Cell c = 0; c < g.cellCount(); ++c) all[static_cast<size_t>(c)] = c;
     p->cellsChanged(all);
     p->replan();
     runToTheEnd(*p);
-    checkPlan(*p, g, s, t);
+    checkPlan(*p, g, s, t, segmentPaths(*info));
     REQUIRE(p->pathCost() == Approx(5 * kSqrt2 + 6));
   }
 }

@@ -1,5 +1,6 @@
 #include "replan/grid_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -79,9 +80,51 @@ double moveCost(const Grid& g, Point a, Point b) {
 }
 }  // namespace
 
+namespace {
+// Weighted terrain: the one cost every cell lineOfSight looks at has, or 0
+// when one is blocked or they differ.
+int uniformCost(const Grid& g, Point a, Point b) {
+  if (!g.inBounds(a) || !g.inBounds(b)) return 0;
+  const int c = g.cost(a);
+  bool ok = c > 0;
+  const auto same = [&](Point p) { return g.inBounds(p) && g.cost(p) == c; };
+  walkSegment(
+      a, b, [&](Point p) { ok = ok && same(p); }, [&](Point p, Point q) { ok = ok && same(p) && same(q); });
+  return ok ? c : 0;
+}
+
+// A segment along one of the 8 directions walked as legal moves (a jump): the
+// cells after a and the cost up to each; empty if it is no such chain.
+DensePath moveChain(const Grid& g, Point a, Point b) {
+  DensePath out;
+  const int dx = b.x - a.x, dy = b.y - a.y;
+  if (a == b || (dx != 0 && dy != 0 && std::abs(dx) != std::abs(dy))) return out;
+  const int sx = (dx > 0) - (dx < 0), sy = (dy > 0) - (dy < 0);
+  double total = 0;
+  for (Point p = a; !(p == b);) {
+    const Point q{p.x + sx, p.y + sy};
+    const double c = moveCost(g, p, q);
+    if (c <= 0) return {};
+    total += c;
+    out.cells.push_back(g.index(q));
+    out.cost.push_back(total);
+    p = q;
+  }
+  return out;
+}
+}  // namespace
+
+// On weighted terrain a segment is a chain of legal moves along one of the 8
+// directions (a jump, priced move by move) or a line over cells of one cost
+// c, priced c times its length (Theta*'s rule); for one of cost c that is
+// both, at the same price.
 double stepCost(const Grid& g, Point a, Point b) {
   if (const double c = moveCost(g, a, b); c > 0) return c;
   if (a == b) return 0.0;
+  if (!g.unitCosts()) {
+    if (const DensePath chain = moveChain(g, a, b); !chain.cost.empty()) return chain.cost.back();
+    return uniformCost(g, a, b) * euclidean(a, b);
+  }
   // Also a diagonal neighbour on a 4-connected grid: an any-angle segment.
   return lineOfSight(g, a, b) ? euclidean(a, b) : 0.0;
 }
@@ -99,10 +142,20 @@ DensePath densePath(const Grid& g, const std::vector<Cell>& path) {
       out.cost.push_back(base + c);
       continue;
     }
+    if (!g.unitCosts()) {
+      if (const DensePath chain = moveChain(g, a, b); !chain.cost.empty()) {
+        for (size_t k = 0; k < chain.cells.size(); ++k) {
+          out.cells.push_back(chain.cells[k]);
+          out.cost.push_back(base + chain.cost[k]);
+        }
+        continue;
+      }
+    }
+    const double scale = g.unitCosts() ? 1.0 : std::max(1, uniformCost(g, a, b));
     const std::vector<Point> walk = segmentWalk(g, a, b);
     for (size_t k = 1; k < walk.size(); ++k) {
       out.cells.push_back(g.index(walk[k]));
-      out.cost.push_back(base + euclidean(a, walk[k]));
+      out.cost.push_back(base + scale * euclidean(a, walk[k]));
     }
   }
   return out;

@@ -4,6 +4,7 @@
 // std::priority_queue and doubles, sharing no code with the engines.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -73,6 +74,76 @@ inline bool validPath(const replan::Grid& g, const std::vector<replan::Cell>& pa
   for (size_t i = 1; i < path.size(); ++i) {
     const replan::Point a = pt(path[i - 1]), b = pt(path[i]);
     const double m = moveCost(g, a.x, a.y, b.x - a.x, b.y - a.y);
+    if (m == 0) return false;
+    total += m;
+  }
+  *cost = total;
+  return true;
+}
+
+// --- segments (jump and any-angle paths) ---------------------------------
+// The cells a segment between the centres of a and b looks at: every cell
+// whose closed square the closed segment meets (the cells it passes through
+// and, where it passes exactly through a corner, the two beside it). Found
+// by testing each cell of the box against the segment (separating axes, in
+// doubled integer coordinates), not by walking it as the planners do.
+inline std::vector<replan::Point> segmentCells(replan::Point a, replan::Point b) {
+  std::vector<replan::Point> out;
+  const long long ax = 2LL * a.x + 1, ay = 2LL * a.y + 1, bx = 2LL * b.x + 1, by = 2LL * b.y + 1;
+  const long long ux = bx - ax, uy = by - ay;
+  for (int y = std::min(a.y, b.y); y <= std::max(a.y, b.y); ++y)
+    for (int x = std::min(a.x, b.x); x <= std::max(a.x, b.x); ++x) {
+      bool below = false, above = false;
+      for (int k = 0; k < 4; ++k) {
+        const long long cx = 2LL * x + 2 * (k & 1), cy = 2LL * y + 2 * (k >> 1);
+        const long long side = ux * (cy - ay) - uy * (cx - ax);
+        below = below || side <= 0;
+        above = above || side >= 0;
+      }
+      if (below && above) out.push_back({x, y});  // the box of the segment overlaps the cell already
+    }
+  return out;
+}
+
+// The cost of one path step a -> b on weighted terrain, or 0 if not allowed:
+// a legal move; a straight or diagonal run of legal moves (a jump: their
+// sum); a segment whose cells (segmentCells) are all passable with one cost
+// c (any-angle: c x its euclidean length).
+inline double segmentCost(const replan::Grid& g, replan::Point a, replan::Point b) {
+  const int dx = b.x - a.x, dy = b.y - a.y;
+  if (dx == 0 && dy == 0) return 0;
+  if (dx == 0 || dy == 0 || std::abs(dx) == std::abs(dy)) {
+    const int sx = (dx > 0) - (dx < 0), sy = (dy > 0) - (dy < 0);
+    double total = 0;
+    int x = a.x, y = a.y;
+    while (x != b.x || y != b.y) {
+      const double m = moveCost(g, x, y, sx, sy);
+      if (m == 0) {
+        total = 0;
+        break;
+      }
+      total += m;
+      x += sx;
+      y += sy;
+    }
+    if (total > 0) return total;
+  }
+  const int c = costAt(g, a.x, a.y);
+  if (c == 0) return 0;
+  for (const replan::Point p : segmentCells(a, b))
+    if (costAt(g, p.x, p.y) != c) return 0;
+  return c * std::sqrt(double(dx) * dx + double(dy) * dy);
+}
+
+// True if `path` joins s to t by steps segmentCost allows; its cost in *cost.
+inline bool validSegmentPath(const replan::Grid& g, const std::vector<replan::Cell>& path, replan::Point s,
+                             replan::Point t, double* cost) {
+  if (path.empty()) return false;
+  const auto pt = [&](replan::Cell c) { return replan::Point{c % g.width(), c / g.width()}; };
+  if (!(pt(path.front()) == s) || !(pt(path.back()) == t) || costAt(g, s.x, s.y) == 0) return false;
+  double total = 0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double m = segmentCost(g, pt(path[i - 1]), pt(path[i]));
     if (m == 0) return false;
     total += m;
   }

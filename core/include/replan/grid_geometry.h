@@ -35,12 +35,16 @@ inline bool adjacent(Point a, Point b) {
 
 // The cost of going from a to b along a path() step: the edge cost of a legal
 // move, else the euclidean length of a segment with line of sight (also a
-// diagonal neighbour on a 4-connected grid), else 0.
+// diagonal neighbour on a 4-connected grid), else 0. On weighted terrain a
+// segment along one of the 8 directions that is a chain of legal moves costs
+// their sum (a jump), else one whose lineOfSight cells all cost c costs c x
+// its length (Theta*'s rule), else 0.
 double stepCost(const Grid& g, Point a, Point b);
 
 // path() expanded to single moves (every segment walked), and the cost along
 // it: cost[i] is the cost from the first cell to cells[i], a segment's cells
-// at their distance from the segment's start, so a walk interrupted inside a
+// at their distance from the segment's start (on terrain times the segment's
+// cost c, or along its moves for a jump), so a walk interrupted inside a
 // segment has paid what the straight line to that cell costs.
 struct DensePath {
   std::vector<Cell> cells;

@@ -22,7 +22,8 @@
 //   the loop (W = true), chosen once per step()/run() like the heuristic: edge
 //   costs from the padded copy of the cell costs, h scaled by the smallest
 //   cost (fixed_cost.h); unit-cost grids run the W = false loop unchanged.
-//   Policies with their own expansion (JPS, Theta*) stay unit-cost only.
+//   Policies with their own expansion read edgeCost() / cellCosts() there
+//   (Theta*); JPS stays unit-cost only.
 //
 // A search stops as soon as the goal, or a cell the policy knows an optimal
 // path to the goal from (kEarlyGoal), is at the top of the open list (it
@@ -332,6 +333,8 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
   FixedCost moveCost(unsigned d) const { return cost_[d]; }  // unit-cost grids only
   // True when the grid has terrain costs (edgeCost, not moveCost, then).
   bool weightedTerrain() const { return grid_.weighted; }
+  // The padded copy of the cell costs (0 = blocked or border); weighted grids only.
+  const uint8_t* cellCosts() const { return grid_.weight.data(); }
   FixedCost edgeCost(int32_t p, unsigned d) const { return grid_.weighted ? grid_.terrainMoveCost(p, d) : cost_[d]; }
   bool eightConnected() const { return grid_.eight; }
   // Directions in SearchOptions::order (the first dirCount() of them).
