@@ -79,7 +79,7 @@ TEST_CASE("jps is described as an optimal static jump planner for 8-connected gr
   CHECK(info->name == "Jump Point Search");
   CHECK(info->kind == PlannerKind::Static);
   CHECK(info->optimality == Optimality::Optimal);
-  CHECK(info->capabilities == (kCapJumps | kCapEightOnly));
+  CHECK(info->capabilities == (kCapJumps | kCapEightOnly | kCapTerrain));
   CHECK(info->supports(Connectivity::Eight));
   CHECK_FALSE(info->supports(Connectivity::Four));
   for (StepKind k : {StepKind::SearchStarted, StepKind::Expanded, StepKind::Generated, StepKind::Scanned,

@@ -64,8 +64,11 @@ class BitLines {
   // Scans line from `from` (exclusive) towards larger positions while the
   // lines beside it (line - 1, line + 1) are compared one step back: a cell
   // has a forced neighbour where a side cell is free and the side cell
-  // before it is blocked. goal: its position if it lies on this line, else kNoGoal.
-  ScanStop forward(int line, int from, int goal) const {
+  // before it is blocked. goal: its position if it lies on this line, else
+  // kNoGoal. kStops: the same line of `stops` marks more free cells where
+  // the scan ends with a jump point (JPS on weighted terrain).
+  template <bool kStops = false>
+  ScanStop forward(int line, int from, int goal, const BitLines* stops = nullptr) const {
     const uint64_t* mid = lineBits(line);
     const uint64_t* lo = mid - words_;
     const uint64_t* hi = mid + words_;
@@ -73,6 +76,7 @@ class BitLines {
       const uint64_t f = window(mid, c);
       const uint64_t a = window(lo, c - 1), b = window(hi, c - 1);  // bit i: side cell c - 1 + i
       uint64_t stop = (~f | ((a >> 1) & ~a) | ((b >> 1) & ~b)) & kLow63;
+      if constexpr (kStops) stop |= window(stops->lineBits(line), c) & kLow63;
       const unsigned g = static_cast<unsigned>(goal - c);
       if (g < 63) stop |= uint64_t{1} << g;
       if (stop) {
@@ -83,7 +87,8 @@ class BitLines {
   }
 
   // The same towards smaller positions.
-  ScanStop backward(int line, int from, int goal) const {
+  template <bool kStops = false>
+  ScanStop backward(int line, int from, int goal, const BitLines* stops = nullptr) const {
     const uint64_t* mid = lineBits(line);
     const uint64_t* lo = mid - words_;
     const uint64_t* hi = mid + words_;
@@ -92,6 +97,7 @@ class BitLines {
       const uint64_t f = window(mid, s);
       const uint64_t a = window(lo, s), b = window(hi, s);
       uint64_t stop = (~f | (a & ~(a >> 1)) | (b & ~(b >> 1))) & kLow63;
+      if constexpr (kStops) stop |= window(stops->lineBits(line), s) & kLow63;
       const unsigned g = static_cast<unsigned>(goal - s);
       if (g < 63) stop |= uint64_t{1} << g;
       if (stop) {
