@@ -323,15 +323,27 @@ class DStarPlanner final : public Planner {
     if (!isNew(x) && !isOpen(x)) insert(x, h(x));
   }
 
-  // PROCESS-STATE of the paper, one expansion.
+  // PROCESS-STATE of the paper, one expansion. W: weighted terrain (a
+  // constant, so unit-cost grids run the loop as before; the weighted one
+  // is kept out of line).
   void processState() {
+    if (grid_.weighted) processWeighted();
+    else processStateOn<false>();
+  }
+  [[gnu::noinline]] void processWeighted() { processStateOn<true>(); }
+
+  template <bool W>
+  void processStateOn() {
     ++stats_.expanded;
     forgetPath();
     const uint32_t x = open_.top();
     const FixedCost kOld = st_[x].rhs;
     open_.popTop(st_.data());  // t(X) = CLOSED
     const unsigned legal = legalMoves(x);
-    auto cost = [&](unsigned d) { return (legal >> d) & 1u ? moveCost(x, d) : kFixedInf; };
+    auto cost = [&](unsigned d) {
+      if constexpr (W) return (legal >> d) & 1u ? grid_.terrainMoveCost(static_cast<int32_t>(x), d) : kFixedInf;
+      else return (legal >> d) & 1u ? unitMoveCost(d) : kFixedInf;
+    };
 
     if (kOld < h(x)) {
       // RAISE: a neighbour whose h is not above k_old may offer a cheaper route.
@@ -444,9 +456,9 @@ class DStarPlanner final : public Planner {
   }
   // The cost of the legal move p -> p + offset[d].
   FixedCost moveCost(uint32_t p, unsigned d) const {
-    if (grid_.weighted) return grid_.terrainMoveCost(static_cast<int32_t>(p), d);
-    return d < 4 ? search::kStraight : search::kDiagonal;
+    return grid_.weighted ? grid_.terrainMoveCost(static_cast<int32_t>(p), d) : unitMoveCost(d);
   }
+  static FixedCost unitMoveCost(unsigned d) { return d < 4 ? search::kStraight : search::kDiagonal; }
   double value(FixedCost c) const { return grid_.weighted ? search::terrainValue(c) : search::movesValue(c); }
 
   bool isNew(uint32_t p) const { return st_[p].stamp != epoch_; }
