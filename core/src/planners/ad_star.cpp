@@ -133,13 +133,18 @@ class AdStarPlanner final : public Planner {
   void syncStart();
   bool searchDone() const;
   void stepOnce();
+  // W: weighted terrain (a constant: the unit-cost loop has no terrain test).
+  template <bool W>
   void expand(uint32_t u);
+  [[gnu::noinline]] void expandWeighted(uint32_t u) { expand<true>(u); }
   void updateState(uint32_t s);
   void mergeIncons();
   void rekeyOpen(bool overOnly);
   void finish();
   FixedCost walkCost(const std::vector<Cell>& cells) const;
+  template <bool W>
   FixedCost lowestRhs(uint32_t s) const;
+  FixedCost lowestRhsAny(uint32_t s) const { return grid_.weighted ? lowestRhs<true>(s) : lowestRhs<false>(s); }
   Priority keyOf(uint32_t p) const;
   FixedCost hOf(uint32_t p) const;  // to s_last, the start the keys were computed for
   FixedCost inflate(FixedCost h) const {
@@ -171,8 +176,12 @@ class AdStarPlanner final : public Planner {
   }
   // The cost of the legal move p -> p + offset[d].
   FixedCost moveCost(uint32_t p, unsigned d) const {
-    if (grid_.weighted) return grid_.terrainMoveCost(static_cast<int32_t>(p), d);
-    return d < 4 ? search::kStraight : search::kDiagonal;
+    return grid_.weighted ? moveCostOn<true>(p, d) : moveCostOn<false>(p, d);
+  }
+  template <bool W>
+  FixedCost moveCostOn(uint32_t p, unsigned d) const {
+    if constexpr (W) return grid_.terrainMoveCost(static_cast<int32_t>(p), d);
+    else return d < 4 ? search::kStraight : search::kDiagonal;
   }
 
   FixedCost g(uint32_t p) const { return st_[p].stamp == epoch_ ? st_[p].g : kFixedInf; }
@@ -383,11 +392,12 @@ void AdStarPlanner::updateState(uint32_t s) {
   generated(s, k);
 }
 
+template <bool W>
 FixedCost AdStarPlanner::lowestRhs(uint32_t s) const {
   const unsigned legal = legalMoves(s);
   FixedCost best = kFixedInf;
   for (unsigned d = 0; d < grid_.dirCount; ++d)
-    if ((legal >> d) & 1u) best = std::min(best, plus(g(s + uint32_t(grid_.offset[d])), moveCost(s, d)));
+    if ((legal >> d) & 1u) best = std::min(best, plus(g(s + uint32_t(grid_.offset[d])), moveCostOn<W>(s, d)));
   return best;
 }
 
@@ -432,12 +442,14 @@ void AdStarPlanner::stepOnce() {
       generated(u, k);
       continue;
     }
-    expand(u);
+    if (grid_.weighted) expandWeighted(u);
+    else expand<false>(u);
     break;
   }
   if (searchDone()) finish();
 }
 
+template <bool W>
 void AdStarPlanner::expand(uint32_t u) {
   ++stats_.expanded;
   forgetPath();
@@ -456,7 +468,7 @@ void AdStarPlanner::expand(uint32_t u) {
       const uint32_t s = u + uint32_t(grid_.offset[d]);
       if (s == goalP_) continue;
       Node& ns = touch(s);
-      const FixedCost via = gu + moveCost(u, d);
+      const FixedCost via = gu + moveCostOn<W>(u, d);
       if (via < ns.rhs) {
         ns.rhs = via;
         updateState(s);
@@ -471,8 +483,8 @@ void AdStarPlanner::expand(uint32_t u) {
       const unsigned d = order_[i];
       if (!((legal >> d) & 1u)) continue;
       const uint32_t s = u + uint32_t(grid_.offset[d]);
-      if (s == goalP_ || rhs(s) != gOld + moveCost(u, d)) continue;
-      touch(s).rhs = lowestRhs(s);
+      if (s == goalP_ || rhs(s) != gOld + moveCostOn<W>(u, d)) continue;
+      touch(s).rhs = lowestRhs<W>(s);
       updateState(s);
     }
     updateState(u);
@@ -733,7 +745,7 @@ void AdStarPlanner::cellsChanged(std::span<const Cell> cells) {
   affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
   for (uint32_t u : affected) {
     if (u == goalP_ || (g(u) == kFixedInf && rhs(u) == kFixedInf && !grid_.free[u])) continue;  // border, walls
-    touch(u).rhs = lowestRhs(u);
+    touch(u).rhs = lowestRhsAny(u);
     updateState(u);
   }
 }
