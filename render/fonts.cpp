@@ -3,6 +3,13 @@
 #include <cstdio>
 
 namespace replan::render {
+namespace {
+
+// What formatValue() prints: digits, sign, point, exponent, inf, nan. Baking
+// only these keeps a dozen sizes of the cell font in a small atlas.
+constexpr ImWchar kCellGlyphs[] = {0x20, 0x20, '+', '+', '-', '.', '0', '9', 'a', 'a', 'e', 'f', 'i', 'i', 'n', 'n', 0};
+
+}  // namespace
 
 Fonts addFonts(ImFontAtlas& atlas, float uiPx, const char* ttfPath) {
   Fonts f;
@@ -13,15 +20,15 @@ Fonts addFonts(ImFontAtlas& atlas, float uiPx, const char* ttfPath) {
     cfg.OversampleH = 2;
     cfg.OversampleV = 2;
     f.ui = atlas.AddFontFromFileTTF(path, uiPx, &cfg);
-    // Cell numbers follow the zoom: native small rasters up to 16 px, the
-    // 20 px one scaled above that.
-    f.cell = atlas.AddFontFromFileTTF(path, 20.0f, &cfg);
-    for (float px : {8.0f, 9.0f, 10.0f, 11.0f, 12.0f, 14.0f, 16.0f}) {
+    // Cell numbers follow the zoom: each is drawn at the largest native size
+    // that fits its cell (crisp at every zoom), the largest one scaled above that.
+    for (float px : kCellFontSizes) {
       ImFontConfig small;
-      small.OversampleH = 2;
+      small.OversampleH = px <= 24.0f ? 2 : 1;
       small.OversampleV = 1;
-      if (ImFont* font = atlas.AddFontFromFileTTF(path, px, &small)) f.cellSizes.push_back(font);
+      if (ImFont* font = atlas.AddFontFromFileTTF(path, px, &small, kCellGlyphs)) f.cellSizes.push_back(font);
     }
+    f.cell = f.cellSizes.empty() ? nullptr : f.cellSizes.back();
     f.fromTtf = f.ui && f.cell;
     f.uiPx = uiPx;
   }

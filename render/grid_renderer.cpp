@@ -80,30 +80,74 @@ void addCellPolyline(ImDrawList* dl, const GridTransform& xf, const Grid& grid, 
   if (pts.size() >= 2) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, ImDrawFlags_None, thickness);
 }
 
-void addMarker(ImDrawList* dl, const GridTransform& xf, Point p, ImU32 col, const char* letter, const DrawStyle& st) {
+// How much of a cell the block of numbers may take: height and width.
+constexpr float kTextFillH = 0.86f, kTextFillW = 0.88f;
+
+// Start and goal: a filled square at least minMarkerPx across (with a letter
+// when it is big enough to read); a thick frame in cells that show numbers.
+void addMarker(ImDrawList* dl, const GridTransform& xf, Point p, ImU32 col, const char* letter, const DrawStyle& st,
+               bool numbers) {
   const float cs = xf.cellSize;
   const ImVec2 c = xf.cellCenter(p);
-  if (cs >= st.minTextCellPx && st.showCellText) {
+  if (numbers) {
     // Cells with numbers: a thick frame, so the numbers stay readable.
-    const float t = std::max(2.0f, std::floor(cs * 0.09f));
+    const float t = std::max(2.0f * st.scale, std::floor(cs * 0.09f));
     const ImVec2 a = xf.cellMin(p), b = xf.cellMax(p);
     dl->AddRect({a.x + t * 0.5f + 1.0f, a.y + t * 0.5f + 1.0f}, {b.x - t * 0.5f, b.y - t * 0.5f}, col, 0.0f,
                 ImDrawFlags_None, t);
     return;
   }
-  const float side = std::max(cs * 0.8f, 6.0f);
+  const float side = std::max(cs * 0.8f, st.minMarkerPx * st.scale);
   const ImVec2 a = snap({c.x - side * 0.5f, c.y - side * 0.5f}), b = snap({c.x + side * 0.5f, c.y + side * 0.5f});
+  // A background-coloured ring keeps a marker that overflows its cell apart from the cells around it.
+  const float ring = std::max(1.0f, std::floor(side * 0.08f));
+  dl->AddRectFilled({a.x - ring, a.y - ring}, {b.x + ring, b.y + ring}, st.theme.background);
   dl->AddRectFilled(a, b, col);
-  dl->AddRect(a, b, st.theme.background, 0.0f, ImDrawFlags_None, 1.0f);
-  if (cs >= 16.0f && cs < st.minTextCellPx) {  // with cell numbers the letter would hide them
+  if (side >= 13.0f) {
     ImFont* font = st.uiFont ? st.uiFont : ImGui::GetFont();
-    const float size = std::min(side * 0.8f, st.uiFontSize * 1.2f);
+    const float size = std::floor(std::min(side * 0.78f, st.uiFontSize * 1.6f * st.scale));
     const ImVec2 ts = font->CalcTextSizeA(size, FLT_MAX, 0.0f, letter);
-    dl->AddText(font, size, snap({c.x - ts.x * 0.5f, c.y - ts.y * 0.5f}), IM_COL32(0xFF, 0xFF, 0xFF, 0xFF), letter);
+    dl->AddText(font, size, snap({c.x - ts.x * 0.5f, c.y - ts.y * 0.5f}), textColorOn(col), letter);
   }
 }
 
+float widestLine(ImFont* font, float size, std::span<const std::string> lines) {
+  float w = 0.0f;
+  for (const std::string& l : lines) w = std::max(w, font->CalcTextSizeA(size, FLT_MAX, 0.0f, l.c_str()).x);
+  return w;
+}
+
 }  // namespace
+
+CellTextFit fitCellText(const DrawStyle& st, float cs, std::span<const std::string> lines) {
+  CellTextFit out;
+  if (lines.empty()) return out;
+  const int rows = static_cast<int>(lines.size());
+  const std::vector<ImFont*>& sizes = st.cellFontSizes;
+  ImFont* big = st.cellFont ? st.cellFont : (st.uiFont ? st.uiFont : ImGui::GetFont());
+  if (!sizes.empty()) big = sizes.back();
+  const float ref = big->FontSize > 0.0f ? big->FontSize : 20.0f;
+  const float perPx = widestLine(big, ref, lines) / ref;  // text width per pixel of font size
+  float want = std::min({st.maxCellTextPx * st.scale, cs * kTextFillH / static_cast<float>(rows),
+                         perPx > 0.0f ? cs * kTextFillW / perPx : FLT_MAX});
+  const float minimum = st.minCellTextPx * st.scale;
+  if (want < minimum) return out;
+  if (!sizes.empty() && want <= sizes.back()->FontSize + 0.25f) {
+    // The largest native raster no larger than wanted that fits the width
+    // (hinting makes the rasters' widths differ a little from scaling).
+    for (size_t k = sizes.size(); k > 0; --k) {
+      ImFont* f = sizes[k - 1];
+      if (f->FontSize > want + 0.25f) continue;
+      if (f->FontSize < minimum - 0.01f) break;
+      if (widestLine(f, f->FontSize, lines) <= cs * kTextFillW) return {f, f->FontSize};
+    }
+    return out;
+  }
+  // Above the largest raster (or without the TTF): scale it.
+  want = std::floor(want);
+  if (want < minimum) return out;
+  return {big, want};
+}
 
 GridRenderer::~GridRenderer() { releaseTexture(); }
 
@@ -290,80 +334,59 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
   }
 
   // --- trail and plan, under the numbers (thin where numbers show) -----------------
-  const bool numbers = usePlanner && st.showCellText && cs >= st.minTextCellPx;
+  std::vector<CellField> fields;
+  if (usePlanner) fields = cellFieldsOf(*scene.planner);
+  if (fields.size() > 4) fields.resize(4);
+  const int rows = std::max(1, static_cast<int>(fields.size()));
+  // Numbers show where a block of `rows` lines of the readable minimum fits a cell.
+  const bool numbers = usePlanner && st.showCellText && cs >= st.minTextCellPx &&
+                       cs * kTextFillH / static_cast<float>(rows) >= st.minCellTextPx * st.scale - 0.01f;
+  const float sc = st.scale;
   if (st.showTrail)
-    addCellPolyline(dl, xf, world, scene.trail, th.trail, numbers ? 2.0f : std::clamp(cs * 0.10f, 1.0f, 4.0f));
+    addCellPolyline(dl, xf, world, scene.trail, th.trail,
+                    numbers ? 2.0f * sc : std::clamp(cs * 0.10f, 1.5f * sc, 4.0f * sc));
+  const float planT = numbers ? 3.0f * sc : std::clamp(cs * 0.16f, 2.0f * sc, 6.0f * sc);
   if (st.showPlan && scene.plan.size() < 2 && scene.previousPlan.size() >= 2) {
     // The last plan while the planner repairs: dimmed, so the class still sees where the agent was heading.
-    const float t = numbers ? 3.0f : std::clamp(cs * 0.16f, 1.5f, 6.0f);
     const ImU32 dim = (th.path & ~IM_COL32_A_MASK) | (ImU32(110) << IM_COL32_A_SHIFT);
-    addCellPolyline(dl, xf, world, scene.previousPlan, dim, t);
+    addCellPolyline(dl, xf, world, scene.previousPlan, dim, planT);
   }
   if (st.showPlan && scene.plan.size() >= 2) {
     // Straight segments of jump and any-angle paths show as lines, not as
     // the staircase the agent walks (unregistered planners: checked too).
     const PlannerInfo* info = usePlanner ? describe(*scene.planner) : nullptr;
     const bool segments = usePlanner && (!info || info->has(kCapAnyAngle) || info->has(kCapJumps));
-    const float t = numbers ? 3.0f : std::clamp(cs * 0.16f, 1.5f, 6.0f);
     if (segments) {
       const std::vector<Cell> path = scene.planner->path();
       const std::vector<Cell> line = planPolyline(w, scene.plan, path);
-      addCellPolyline(dl, xf, world, line, th.path, t);
+      addCellPolyline(dl, xf, world, line, th.path, planT);
     } else {
-      addCellPolyline(dl, xf, world, scene.plan, th.path, t);
+      addCellPolyline(dl, xf, world, scene.plan, th.path, planT);
     }
   }
 
   // --- per-cell numbers: the planner's fields top to bottom (f, g, [rhs,] h) ------
+  // One block of lines centred in the cell, as large as fits (fitCellText).
   if (anyVisible && numbers) {
-    ImFont* font = st.cellFont ? st.cellFont : (st.uiFont ? st.uiFont : ImGui::GetFont());
-    std::vector<CellField> fields = cellFieldsOf(*scene.planner);
-    if (fields.size() > 4) fields.resize(4);
-    const int rows = std::max(1, static_cast<int>(fields.size()));
-    const float base = std::min(cs * (rows >= 4 ? 0.23f : 0.29f), 22.0f);
-    const std::vector<ImFont*>& smallFonts = st.cellFontSizes;
     std::string lines[4];
+    const size_t nLines = fields.size();
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const Cell c = world.index(x, y);
         if (world.blocked(c)) continue;
         const CellView v = scene.planner->cellView(c);
         if (v.flags == 0 && !std::isfinite(v.g) && !std::isfinite(v.rhs)) continue;
-        for (size_t r = 0; r < fields.size(); ++r) lines[r] = formatValue(cellValue(v, fields[r].value));
+        for (size_t r = 0; r < nLines; ++r) lines[r] = formatValue(cellValue(v, fields[r].value));
+        const CellTextFit fit = fitCellText(st, cs, std::span<const std::string>(lines, nLines));
+        if (!fit.font) continue;
         const ImVec2 cmin = xf.cellMin({x, y});
-        for (int r = 0; r < static_cast<int>(fields.size()); ++r) {
+        const float lineH = fit.size;
+        const float top = cmin.y + (cs - lineH * static_cast<float>(nLines)) * 0.5f;
+        for (size_t r = 0; r < nLines; ++r) {
           const char* txt = lines[r].c_str();
-          ImFont* f = font;
-          float size = base;
-          ImVec2 ts;
-          // Prefer a native raster no larger than wanted, then smaller ones
-          // while the text is wider than the cell; else scale the large one.
-          // (The smallest raster is used natively down to 6.5 px: blurring it
-          // costs more legibility than its extra half pixel of height.)
-          const float allowed = base >= 6.5f ? std::max(base + 0.25f, 8.0f) : base + 0.25f;
-          size_t k = base > 16.5f ? 0 : smallFonts.size();
-          while (k > 0 && smallFonts[k - 1]->FontSize > allowed) --k;
-          bool fitted = false;
-          for (; k > 0; --k) {
-            f = smallFonts[k - 1];
-            size = f->FontSize;
-            ts = f->CalcTextSizeA(size, FLT_MAX, 0.0f, txt);
-            if (ts.x <= cs - 3.0f) {
-              fitted = true;
-              break;
-            }
-          }
-          if (!fitted) {
-            f = (base > 16.5f || smallFonts.empty()) ? font : smallFonts.front();
-            size = base;
-            ts = f->CalcTextSizeA(size, FLT_MAX, 0.0f, txt);
-            if (ts.x > cs - 3.0f) {  // long numbers shrink to fit the cell
-              size *= (cs - 3.0f) / ts.x;
-              ts = f->CalcTextSizeA(size, FLT_MAX, 0.0f, txt);
-            }
-          }
-          const float cy = cmin.y + cs * (static_cast<float>(r) + 0.5f) / static_cast<float>(rows);
-          dl->AddText(f, size, snap({cmin.x + (cs - ts.x) * 0.5f, cy - ts.y * 0.5f}), th.cellText, txt);
+          const ImVec2 ts = fit.font->CalcTextSizeA(fit.size, FLT_MAX, 0.0f, txt);
+          dl->AddText(fit.font, fit.size, snap({cmin.x + (cs - ts.x) * 0.5f, top + lineH * static_cast<float>(r)}),
+                      th.cellText, txt);
         }
       }
   }
@@ -389,16 +412,16 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
       dl->AddCircle(p, r + 1.0f, th.background, 24, 3.5f);
       dl->AddCircle(p, r, th.marked, 24, 2.0f);
     }
-  if (scene.start && world.inBounds(*scene.start)) addMarker(dl, xf, *scene.start, th.start, "S", st);
-  if (scene.goal && world.inBounds(*scene.goal)) addMarker(dl, xf, *scene.goal, th.goal, "G", st);
+  if (scene.start && world.inBounds(*scene.start)) addMarker(dl, xf, *scene.start, th.start, "S", st, numbers);
+  if (scene.goal && world.inBounds(*scene.goal)) addMarker(dl, xf, *scene.goal, th.goal, "G", st, numbers);
   if (scene.agent && world.inBounds(*scene.agent)) {
     const ImVec2 c = xf.cellCenter(*scene.agent);
-    if (cs >= st.minTextCellPx && st.showCellText) {  // a ring around the numbers
-      const float r = cs * 0.5f - 2.0f, t = std::max(2.0f, std::floor(cs * 0.08f));
+    if (numbers) {  // a ring around the numbers
+      const float r = cs * 0.5f - 2.0f, t = std::max(2.0f * sc, std::floor(cs * 0.08f));
       dl->AddCircle(c, r, th.background, 32, t + 2.0f);
       dl->AddCircle(c, r, th.agent, 32, t);
     } else {
-      const float r = std::max(cs * 0.3f, 3.5f);
+      const float r = std::max(cs * 0.3f, st.minMarkerPx * sc * 0.45f);
       dl->AddCircleFilled(c, r, th.agent, 24);
       dl->AddCircle(c, r, th.background, 24, std::max(1.0f, r * 0.2f));
     }

@@ -1,5 +1,7 @@
 #include "replan/render/theme.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace replan::render {
@@ -32,10 +34,12 @@ Theme Theme::dark() {
   t.paneTitleBg = IM_COL32(0x2A, 0x2C, 0x33, 0xFF);
   t.text = IM_COL32(0xEE, 0xEE, 0xEE, 0xFF);
   t.textMuted = IM_COL32(0xA8, 0xAC, 0xB4, 0xFF);
-  t.freeCell = IM_COL32(0x42, 0x46, 0x4E, 0xFF);
-  t.blockedCell = IM_COL32(0xC9, 0xCB, 0xCF, 0xFF);
-  t.unknownFree = IM_COL32(0x28, 0x2A, 0x2F, 0xFF);
-  t.unknownBlocked = IM_COL32(0x62, 0x64, 0x6A, 0xFF);
+  // Walls darker than free cells: then one bright colour each for the plan,
+  // the trail and the markers stands out from both (3:1, checked by a test).
+  t.freeCell = IM_COL32(0x4A, 0x4E, 0x56, 0xFF);
+  t.blockedCell = IM_COL32(0x0B, 0x0C, 0x0E, 0xFF);
+  t.unknownFree = IM_COL32(0x36, 0x39, 0x3F, 0xFF);
+  t.unknownBlocked = IM_COL32(0x1C, 0x1D, 0x21, 0xFF);
   t.gridLine = IM_COL32(0x1E, 0x1F, 0x23, 0xFF);
   t.open = mix(t.freeCell, kSkyBlue, 0.62f);
   t.closed = mix(t.freeCell, kOrange, 0.55f);
@@ -45,9 +49,10 @@ Theme Theme::dark() {
   t.scanned = mix(t.freeCell, kOrange, 0.2f);
   t.marked = IM_COL32(0xFF, 0x4D, 0xD2, 0xFF);
   t.path = kYellow;
-  t.trail = IM_COL32(0xFF, 0xFF, 0xFF, 0xC0);
-  t.start = kBluishGreen;
-  t.goal = kVermillion;
+  t.trail = IM_COL32(0xE8, 0xE8, 0xE8, 0xFF);
+  // Okabe-Ito bluish green and vermillion, lightened to stand out from the free cells.
+  t.start = IM_COL32(0x2F, 0xD3, 0x9A, 0xFF);
+  t.goal = IM_COL32(0xFF, 0x8C, 0x4A, 0xFF);
   t.agent = IM_COL32(0xFF, 0xFF, 0xFF, 0xFF);
   t.updated = IM_COL32(0xFF, 0xFF, 0xFF, 0xFF);
   t.cellText = IM_COL32(0xFF, 0xFF, 0xFF, 0xFF);
@@ -75,16 +80,41 @@ Theme Theme::light() {
   t.closedBackward = mix(t.freeCell, kReddishPurple, 0.5f);
   t.scanned = mix(t.freeCell, kOrange, 0.2f);
   t.marked = IM_COL32(0xC8, 0x00, 0x8C, 0xFF);
+  // Black walls on white: the plan, the trail and the markers are mid
+  // luminance colours, 3:1 against both (checked by a test).
   t.path = kBlue;
-  t.trail = IM_COL32(0x00, 0x00, 0x00, 0xC0);
+  t.trail = IM_COL32(0x8E, 0x44, 0xAD, 0xFF);  // purple, like the agent that left it
   t.start = kBluishGreen;
   t.goal = kVermillion;
-  t.agent = IM_COL32(0x00, 0x00, 0x00, 0xFF);
+  t.agent = IM_COL32(0x7B, 0x3F, 0xC4, 0xFF);
   t.updated = IM_COL32(0x00, 0x00, 0x00, 0xFF);
   t.cellText = IM_COL32(0x00, 0x00, 0x00, 0xFF);
   t.cellTextBg = IM_COL32(0xFF, 0xFF, 0xFF, 0x80);
   t.legendBg = IM_COL32(0xF2, 0xF2, 0xF2, 0xFF);
   return t;
+}
+
+namespace {
+float linearChannel(ImU32 c, int shift) {
+  const float v = static_cast<float>((c >> shift) & 0xFF) / 255.0f;
+  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+}  // namespace
+
+float relativeLuminance(ImU32 c) {
+  return 0.2126f * linearChannel(c, IM_COL32_R_SHIFT) + 0.7152f * linearChannel(c, IM_COL32_G_SHIFT) +
+         0.0722f * linearChannel(c, IM_COL32_B_SHIFT);
+}
+
+float contrastRatio(ImU32 a, ImU32 b) {
+  const float la = relativeLuminance(a), lb = relativeLuminance(b);
+  return (std::max(la, lb) + 0.05f) / (std::min(la, lb) + 0.05f);
+}
+
+ImU32 textColorOn(ImU32 fill) {
+  return contrastRatio(fill, IM_COL32(0, 0, 0, 0xFF)) >= contrastRatio(fill, IM_COL32(0xFF, 0xFF, 0xFF, 0xFF))
+             ? IM_COL32(0, 0, 0, 0xFF)
+             : IM_COL32(0xFF, 0xFF, 0xFF, 0xFF);
 }
 
 std::optional<Theme> themeByName(std::string_view name) {

@@ -54,8 +54,10 @@ void zoomAt(ViewState& view, const Rect& area, int w, int h, ImVec2 screen, floa
 std::vector<Rect> layoutPanes(const Rect& area, int count, float gap) {
   std::vector<Rect> out;
   count = std::clamp(count, 1, 4);
-  const int cols = count == 4 ? 2 : count;
-  const int rows = count == 4 ? 2 : 1;
+  // Side by side in a wide area (a projector, a laptop), stacked in a tall one; four as 2 x 2.
+  const bool wide = area.width() >= area.height();
+  const int cols = count == 4 ? 2 : (wide ? count : 1);
+  const int rows = count == 4 ? 2 : (wide ? 1 : count);
   const float cw = (area.width() - gap * static_cast<float>(cols - 1)) / static_cast<float>(cols);
   const float ch = (area.height() - gap * static_cast<float>(rows - 1)) / static_cast<float>(rows);
   for (int i = 0; i < count; ++i) {

@@ -40,8 +40,8 @@ Grid maze() {
 constexpr Point kMazeStart{0, 0};
 constexpr Point kMazeGoal{6, 6};
 
-std::unique_ptr<headless::OffscreenContext> makeContext() {
-  auto gl = std::make_unique<headless::OffscreenContext>(kSize, kSize);
+std::unique_ptr<headless::OffscreenContext> makeContext(int width = kSize, int height = kSize) {
+  auto gl = std::make_unique<headless::OffscreenContext>(width, height);
   INFO("snapshot tests need DejaVu Sans: apt-get install fonts-dejavu-core");
   REQUIRE(gl->fonts().fromTtf);
   return gl;
@@ -56,12 +56,12 @@ render::DrawStyle styleFor(const headless::OffscreenContext& gl, render::Theme t
 }
 
 golden::Image draw(headless::OffscreenContext& gl, const std::vector<const render::GridScene*>& scenes,
-                   const render::DrawStyle& st, bool legend = false) {
+                   const render::DrawStyle& st, bool legend = false, render::ViewState view = {}) {
   std::vector<render::GridRenderer> renderers(scenes.size());
   std::vector<render::PaneInput> panes;
-  for (size_t i = 0; i < scenes.size(); ++i) panes.push_back({scenes[i], &renderers[i], {}});
+  for (size_t i = 0; i < scenes.size(); ++i) panes.push_back({scenes[i], &renderers[i], view});
   ImDrawList* dl = gl.beginFrame();
-  render::drawFrame(dl, {{0, 0}, {float(kSize), float(kSize)}}, panes, st, legend);
+  render::drawFrame(dl, {{0, 0}, {float(gl.width()), float(gl.height())}}, panes, st, legend);
   golden::Image im;
   im.width = gl.width();
   im.height = gl.height();
@@ -172,6 +172,38 @@ TEST_CASE("snapshot: light theme with legend", "[render][snapshot]") {
   auto gl = makeContext();
   SolvedMaze m("astar");
   requireMatches("light_theme_legend", draw(*gl, {&m.scene}, styleFor(*gl, render::Theme::light()), true));
+}
+
+TEST_CASE("snapshot: cell numbers grow with the cell, at two zoom levels", "[render][snapshot]") {
+  auto gl = makeContext();
+  SolvedMaze m("astar");
+  // Zoom 2.5 around the start's corner: the numbers fill most of each (now ~80 px) cell.
+  requireMatches("cell_text_zoom_1", draw(*gl, {&m.scene}, styleFor(*gl)));
+  const render::ViewState zoomed{2.5f, {185.0f, 185.0f}};
+  requireMatches("cell_text_zoom_2_5", draw(*gl, {&m.scene}, styleFor(*gl), false, zoomed));
+}
+
+TEST_CASE("snapshot: start, goal and agent keep a minimum size on a 200 x 200 map", "[render][snapshot]") {
+  auto gl = makeContext();
+  Grid grid(200, 200);
+  std::vector<Cell> trail;
+  for (int y = 20; y < 180; ++y) grid.setBlocked(Point{100, y}, true);
+  render::GridScene scene;
+  scene.world = &grid;
+  scene.start = Point{10, 190};
+  scene.goal = Point{190, 10};
+  scene.agent = Point{60, 120};
+  for (int x = 10; x <= 60; ++x) trail.push_back(grid.index(x, 190));
+  for (int y = 189; y >= 120; --y) trail.push_back(grid.index(60, y));
+  scene.trail = trail;
+  scene.title = "200x200";
+  requireMatches("markers_200x200", draw(*gl, {&scene}, styleFor(*gl)));
+}
+
+TEST_CASE("snapshot: three panes side by side in a wide frame", "[render][snapshot]") {
+  auto gl = makeContext(600, 240);
+  SolvedMaze a("astar"), b("dijkstra"), c("bfs");
+  requireMatches("three_panes_wide", draw(*gl, {&a.scene, &b.scene, &c.scene}, styleFor(*gl)));
 }
 
 TEST_CASE("snapshot: drawing the same scene twice gives the same pixels", "[render][snapshot]") {

@@ -2,6 +2,7 @@
 // produces, and the PNG encoder.
 #include <catch2/catch.hpp>
 
+#include <cfloat>
 #include <cmath>
 #include <filesystem>
 
@@ -104,6 +105,25 @@ TEST_CASE("layoutPanes splits 1 to 4 panes without overlap", "[render]") {
   CHECK(layoutPanes(area, 4)[3].min.y > 290.0f);       // 2 x 2
 }
 
+TEST_CASE("layoutPanes: side by side when the area is wider than tall, stacked when taller", "[render]") {
+  const Rect wide{{0, 0}, {1200, 500}}, tall{{0, 0}, {500, 1200}};
+  for (int n : {2, 3}) {
+    const auto w = layoutPanes(wide, n), t = layoutPanes(tall, n);
+    for (int i = 1; i < n; ++i) {
+      CHECK(w[i].min.y == w[0].min.y);  // one row
+      CHECK(w[i].min.x >= w[i - 1].max.x);
+      CHECK(t[i].min.x == t[0].min.x);  // one column
+      CHECK(t[i].min.y >= t[i - 1].max.y);
+    }
+  }
+  for (const Rect& a : {wide, tall}) {
+    const auto four = layoutPanes(a, 4);
+    CHECK(four[1].min.y == four[0].min.y);
+    CHECK(four[2].min.x == four[0].min.x);
+    CHECK(four[2].min.y >= four[0].max.y);
+  }
+}
+
 TEST_CASE("themes: both exist and open / closed / path / inconsistent are distinct", "[render]") {
   for (const char* name : {"dark", "light"}) {
     const auto t = themeByName(name);
@@ -113,6 +133,79 @@ TEST_CASE("themes: both exist and open / closed / path / inconsistent are distin
       for (size_t j = i + 1; j < std::size(cols); ++j) CHECK(cols[i] != cols[j]);
   }
   CHECK_FALSE(themeByName("neon"));
+}
+
+namespace {
+// WCAG 2.x relative luminance and contrast ratio, written out here from the
+// definition (not through render/), so a wrong helper cannot hide a bad colour.
+double wcagLuminance(ImU32 c) {
+  auto lin = [](unsigned v) {
+    const double s = v / 255.0;
+    return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+  };
+  return 0.2126 * lin((c >> IM_COL32_R_SHIFT) & 0xFF) + 0.7152 * lin((c >> IM_COL32_G_SHIFT) & 0xFF) +
+         0.0722 * lin((c >> IM_COL32_B_SHIFT) & 0xFF);
+}
+double wcagContrast(ImU32 a, ImU32 b) {
+  const double la = wcagLuminance(a), lb = wcagLuminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+}  // namespace
+
+TEST_CASE("themes: plan, trail and markers contrast 3:1 with walls and free cells", "[render]") {
+  for (const Theme& t : {Theme::dark(), Theme::light()}) {
+    INFO("theme " << t.name);
+    const struct {
+      const char* name;
+      ImU32 col;
+    } shown[] = {{"plan", t.path}, {"trail", t.trail}, {"start", t.start}, {"goal", t.goal}, {"agent", t.agent}};
+    for (const auto& s : shown) {
+      INFO(s.name);
+      CHECK(((s.col >> IM_COL32_A_SHIFT) & 0xFF) == 0xFF);  // opaque: the contrast is what is drawn
+      CHECK(wcagContrast(s.col, t.blockedCell) >= 3.0);
+      CHECK(wcagContrast(s.col, t.freeCell) >= 3.0);
+      CHECK(contrastRatio(s.col, t.freeCell) == Approx(wcagContrast(s.col, t.freeCell)).epsilon(1e-3));
+    }
+    // A marker's letter contrasts with the marker.
+    for (ImU32 marker : {t.start, t.goal}) CHECK(wcagContrast(textColorOn(marker), marker) >= 4.5);
+  }
+  CHECK(wcagContrast(IM_COL32(0, 0, 0, 255), IM_COL32(255, 255, 255, 255)) == Approx(21.0));
+  CHECK(wcagContrast(IM_COL32(0x76, 0x76, 0x76, 255), IM_COL32(255, 255, 255, 255)) == Approx(4.54).epsilon(0.01));
+}
+
+TEST_CASE("cell numbers fill most of the cell up to a cap and disappear below a readable size", "[render]") {
+  headless::OffscreenContext gl(64, 64);
+  gl.beginFrame();  // builds the font atlas
+  DrawStyle st;
+  st.setFonts(gl.fonts());
+  REQUIRE(gl.fonts().fromTtf);
+  const std::vector<std::string> three = {"12", "5", "7"}, four = {"12", "5", "5", "7"};
+  const CellTextFit small = fitCellText(st, 32.0f, three), big = fitCellText(st, 120.0f, three);
+  REQUIRE(small.font);
+  REQUIRE(big.font);
+  CHECK(small.size >= st.minCellTextPx);
+  CHECK(small.size * 3 <= 32.0f * 0.9f);
+  CHECK(small.size * 3 >= 32.0f * 0.6f);  // most of the cell
+  CHECK(big.size * 3 >= 120.0f * 0.6f);
+  CHECK(big.size * 3 <= 120.0f * 0.9f);
+  CHECK(big.font->FontSize == big.size);  // a native raster: crisp
+  CHECK(small.font->FontSize == small.size);
+  // Capped, and larger in presentation mode.
+  const CellTextFit huge = fitCellText(st, 1000.0f, three);
+  CHECK(huge.size == Approx(st.maxCellTextPx).margin(3.0f));
+  DrawStyle large = st;
+  large.scale = 1.5f;
+  CHECK(fitCellText(large, 1000.0f, three).size > huge.size * 1.3f);
+  // Below the readable minimum: nothing.
+  CHECK(!fitCellText(st, 22.0f, three).font);
+  CHECK(!fitCellText(st, 32.0f, four).font);
+  CHECK(fitCellText(st, 48.0f, four).font);
+  // A long number fits the width: smaller than a short one in the same cell.
+  const CellTextFit wide = fitCellText(st, 60.0f, std::vector<std::string>{"12345678", "5", "7"});
+  REQUIRE(wide.font);
+  INFO("wide " << wide.size << " width " << wide.font->CalcTextSizeA(wide.size, FLT_MAX, 0.0f, "12345678").x << " short " << fitCellText(st, 60.0f, three).size);
+  CHECK(wide.size < fitCellText(st, 60.0f, three).size);
+  CHECK(wide.font->CalcTextSizeA(wide.size, FLT_MAX, 0.0f, "12345678").x <= 60.0f * 0.9f);
 }
 
 TEST_CASE("describeCell reports values, rhs and key, and inf", "[render]") {

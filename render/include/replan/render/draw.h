@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "replan/registry.h"
@@ -28,6 +29,15 @@ struct DrawStyle {
   std::vector<ImFont*> cellFontSizes;
   float uiFontSize = 15.0f;
   float minTextCellPx = 28.0f;   // cells at least this big show f / g / h (and rhs)
+  // Cell numbers fill most of the cell (their block of lines), between these
+  // sizes in pixels (times `scale`); where they would be smaller they are left out.
+  float minCellTextPx = 8.0f;
+  float maxCellTextPx = 40.0f;
+  // Start, goal and agent markers are at least this many pixels across
+  // (times `scale`) at any zoom, overflowing small cells.
+  float minMarkerPx = 14.0f;
+  // Presentation mode enlarges cell text, markers and lines by this factor.
+  float scale = 1.0f;
   float minGridLinePx = 6.0f;    // cells at least this big get grid lines
   bool showCellText = true;
   bool showGridLines = true;
@@ -44,6 +54,17 @@ struct DrawStyle {
   // before the atlas is built.
   void setFonts(const Fonts& fonts);
 };
+
+// The font and size cell numbers are drawn at in a cell of `cellPx` pixels
+// holding `lines` (top to bottom): the largest native size of the cell font
+// that lets the block fill most of the cell, up to the style's cap. size 0:
+// the text would be below the readable minimum and is not drawn. Needs the
+// font atlas built (a frame begun).
+struct CellTextFit {
+  ImFont* font = nullptr;
+  float size = 0.0f;
+};
+CellTextFit fitCellText(const DrawStyle& style, float cellPx, std::span<const std::string> lines);
 
 // Owns the GL texture that holds one colour per cell (one quad draws the whole
 // grid, so a 1024 x 1024 grid costs one texture upload and a handful of

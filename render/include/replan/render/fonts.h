@@ -11,12 +11,15 @@ namespace replan::render {
 
 inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
+// The sizes (pixels) the cell font is rasterised at, ascending.
+inline constexpr float kCellFontSizes[] = {8, 9, 10, 11, 12, 13, 14, 16, 18, 20, 22, 24, 27, 30, 34, 38, 43, 48, 54, 60};
+
 struct Fonts {
   ImFont* ui = nullptr;    // titles, counters, legend
-  ImFont* cell = nullptr;  // numbers inside cells at large zoom (20 px, drawn scaled)
-  // The cell font rasterised at small sizes (8 to 16 px, ascending): numbers in
-  // small cells are drawn at one of these native sizes, which stays legible
-  // where a scaled-down 20 px raster turns to mush. Empty without the TTF.
+  ImFont* cell = nullptr;  // the largest of cellSizes (drawn scaled above its size)
+  // The cell font (digits and what formatValue prints) at kCellFontSizes:
+  // numbers are drawn at the largest native size that fits their cell, which
+  // stays crisp where a scaled raster blurs. Empty without the TTF.
   std::vector<ImFont*> cellSizes;
   bool fromTtf = false;    // false: the TTF was missing, all are ImGui's default font
   float uiPx = 13.0f;      // size of `ui` in pixels (ImFont::FontSize is 0 until the atlas is built)

@@ -31,7 +31,7 @@ struct Theme {
   ImU32 scanned;         // passed over by a jump without being generated (JPS): a light tint
   ImU32 marked;          // highlighted cell: the meeting cell, a jump point
   ImU32 path;          // current plan (polyline and cell tint)
-  ImU32 trail;         // where the agent has been
+  ImU32 trail;         // where the agent has been (opaque)
   ImU32 start;
   ImU32 goal;
   ImU32 agent;
@@ -43,6 +43,13 @@ struct Theme {
   static Theme dark();
   static Theme light();  // high contrast, for projectors
 };
+
+// WCAG 2 relative luminance of an sRGB colour (alpha ignored), 0 to 1.
+float relativeLuminance(ImU32 c);
+// WCAG 2 contrast ratio, 1 to 21 (3 is the minimum for graphics and large text).
+float contrastRatio(ImU32 a, ImU32 b);
+// Black or white, whichever contrasts more with `fill` (a marker's letter).
+ImU32 textColorOn(ImU32 fill);
 
 // "dark" or "light"; nullopt otherwise.
 std::optional<Theme> themeByName(std::string_view name);

@@ -51,8 +51,10 @@ struct GridTransform {
 // pane's grid rectangle (as given to GridTransform::fit). Zoom stays in [0.25, 256].
 void zoomAt(ViewState& view, const Rect& area, int w, int h, ImVec2 screen, float factor);
 
-// 1 to 4 pane rectangles inside `area`: 1 = all, 2 = side by side, 3 = three
-// columns, 4 = 2 x 2. `gap` pixels between panes.
+// 1 to 4 pane rectangles inside `area`, left to right then top to bottom.
+// An area at least as wide as tall: 2 side by side, 3 in three columns;
+// a taller one stacks them; 4 are always 2 x 2. `gap` pixels between panes.
+// The GUI and the headless export both lay out their panes with this.
 std::vector<Rect> layoutPanes(const Rect& area, int count, float gap = 6.0f);
 
 }  // namespace replan::render
