@@ -38,8 +38,8 @@ Theme Theme::dark() {
   // the trail and the markers stands out from both (3:1, checked by a test).
   t.freeCell = IM_COL32(0x4A, 0x4E, 0x56, 0xFF);
   t.blockedCell = IM_COL32(0x0B, 0x0C, 0x0E, 0xFF);
-  t.unknownFree = IM_COL32(0x36, 0x39, 0x3F, 0xFF);
-  t.unknownBlocked = IM_COL32(0x1C, 0x1D, 0x21, 0xFF);
+  t.unknownFree = IM_COL32(0x30, 0x33, 0x3A, 0xFF);
+  t.unknownBlocked = IM_COL32(0x0F, 0x1A, 0x30, 0xFF);  // a wall in the dark: navy, apart from both
   t.gridLine = IM_COL32(0x1E, 0x1F, 0x23, 0xFF);
   t.open = mix(t.freeCell, kSkyBlue, 0.62f);
   t.closed = mix(t.freeCell, kOrange, 0.55f);

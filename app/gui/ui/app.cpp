@@ -447,6 +447,15 @@ void App::setPresentation(bool on) {
   settings_.presentation = on;
   // The projected view is the grid: the controls make room (Tab brings them back).
   settings_.showControls = !on;
+  // Projectors wash dark themes out: presentation starts in the light theme
+  // (T still switches), and leaving it brings the theme from before back.
+  if (on) {
+    themeBeforePresentation_ = settings_.theme;
+    settings_.theme = "light";
+  } else if (!themeBeforePresentation_.empty()) {
+    settings_.theme = themeBeforePresentation_;
+    themeBeforePresentation_.clear();
+  }
 }
 void App::setTheme(const std::string& name) {
   if (render::themeByName(name)) settings_.theme = name;
@@ -476,10 +485,10 @@ void App::reportError(std::string m) {
 
 render::DrawStyle App::drawStyle() const {
   render::DrawStyle s;
-  const bool light = settings_.presentation || settings_.theme == "light";
-  s.theme = light ? render::Theme::light() : render::Theme::dark();
+  s.theme = settings_.theme == "light" ? render::Theme::light() : render::Theme::dark();
   const render::Fonts& f = settings_.presentation ? options_.largeFonts : options_.fonts;
   s.setFonts(f);
+  if (settings_.presentation) s.scale = kPresentationScale;  // cell numbers, markers and lines grow too
   s.showCellText = settings_.showNumbers;
   return s;
 }
@@ -531,7 +540,7 @@ void App::writePanesPng(const std::string& path) {
   if (panes_[0]->rect.width() > 16) {
     for (const auto& p : panes_) rects.push_back(p->rect);
   } else {
-    rects = layoutPanesFor(area, paneCount(), doc_.grid.width(), doc_.grid.height(), render::paneTitleHeight(style));
+    rects = render::layoutPanes(area, paneCount());
   }
   const ImVec2 shift(pad - area.min.x, pad - area.min.y);
   const auto rgba = captureDrawing(w, h, style.theme.background, [&](ImDrawList* dl) {

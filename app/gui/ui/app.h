@@ -47,11 +47,6 @@ enum class UnsavedAnswer : uint8_t { Save, Discard, Cancel };
 
 enum class Tool : uint8_t { Wall, Erase };
 
-// 1 to 4 pane rectangles in `area`, as columns x rows chosen so a gridW x gridH
-// map gets the largest cells (two wide maps stack, two tall ones sit side by side).
-std::vector<render::Rect> layoutPanesFor(const render::Rect& area, int count, int gridW, int gridH, float titleH,
-                                         float gap = 6.0f);
-
 // The registry's planners as the planner menu lists them: classic first, then
 // dynamic, registry order within each group. The PageUp/PageDown keys cycle in it.
 std::vector<const PlannerInfo*> plannersInMenuOrder();
@@ -63,6 +58,8 @@ class App {
   static constexpr double kMinStepMillis = 2.0, kMaxStepMillis = 12.0;
   // The speed slider's range (steps per second).
   static constexpr float kMinSpeed = 1.0f, kMaxSpeed = 1e6f;
+  // Presentation mode: how much larger cell numbers, markers and lines get (render::DrawStyle::scale).
+  static constexpr float kPresentationScale = 1.5f;
 
   explicit App(AppOptions options);
   ~App();
@@ -264,6 +261,15 @@ class App {
   void drawDialogs();
   void drawHelp();
   void drawSummary();
+  // The run summary's lines: who did best on each metric, and the panes that did not arrive.
+  std::vector<std::string> summaryLines();
+  // Pane rectangles and the run summary's strip from the last frame (tests:
+  // the summary never covers a pane).
+ public:
+  const render::Rect& paneRect(int i) const { return panes_[static_cast<size_t>(i)]->rect; }
+  const render::Rect& summaryRect() const { return summaryRect_; }
+
+ private:
   void drawNewGridDialog();
   void applyStyle();
 
@@ -274,6 +280,7 @@ class App {
   std::vector<std::unique_ptr<Pane>> panes_;
   render::ViewState view_;
   render::Rect panesArea_;  // where the panes were laid out in the last frame
+  render::Rect summaryRect_;  // the run summary's strip below the panes (empty when hidden)
   int selected_ = 0;
 
   bool playing_ = false;
@@ -323,6 +330,7 @@ class App {
   bool styleApplied_ = false;
   bool appliedPresentation_ = false;
   std::string appliedTheme_;
+  std::string themeBeforePresentation_;  // restored when presentation mode ends
 
   bool recording_ = false;
   std::string recordDir_;

@@ -75,7 +75,7 @@ void helpMarker(const char* text) {
 }  // namespace
 
 void App::applyStyle() {
-  const bool light = settings_.presentation || settings_.theme == "light";
+  const bool light = settings_.theme == "light";
   const std::string theme = light ? "light" : "dark";
   if (styleApplied_ && appliedTheme_ == theme && appliedPresentation_ == settings_.presentation) return;
   if (light) ImGui::StyleColorsLight();
@@ -335,7 +335,9 @@ void App::drawEditSection() {
   if (ImGui::Button("Undo")) undo();
   ImGui::SameLine();
   if (ImGui::Button("Redo")) redo();
-  ImGui::TextDisabled("Left drag paints, right drag erases;\ndrag S / G to move them. Wheel zooms.");
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextDisabled("Left drag paints, right drag erases; drag S / G to move them. Wheel zooms.");
+  ImGui::PopTextWrapPos();
 }
 
 void App::drawMetrics() {
@@ -382,8 +384,11 @@ void App::drawSidePanel(const render::Rect& area) {
   fixedWindow("Algorithm", area);
   const RunController& run = pane(selected_);
   const float avail = ImGui::GetContentRegionAvail().y;
-  ImGui::BeginChild("code", ImVec2(0, avail * 0.55f), true, ImGuiWindowFlags_HorizontalScrollbar);
+  // Long lines wrap at the panel's edge (nothing is cut off on a small screen).
+  ImGui::BeginChild("code", ImVec2(0, avail * 0.55f), true);
+  ImGui::PushTextWrapPos(0.0f);
   drawPseudoCode(run);
+  ImGui::PopTextWrapPos();
   ImGui::EndChild();
   if (!messages_.empty()) {
     // Files and errors, in full (the status line clips them).
@@ -400,8 +405,10 @@ void App::drawSidePanel(const render::Rect& area) {
     ImGui::EndChild();
   }
   ImGui::TextUnformatted("Log");
-  ImGui::BeginChild("log", ImVec2(0, 0), true, ImGuiWindowFlags_HorizontalScrollbar);
+  ImGui::BeginChild("log", ImVec2(0, 0), true);
+  ImGui::PushTextWrapPos(0.0f);
   drawLog(run);
+  ImGui::PopTextWrapPos();
   ImGui::EndChild();
   ImGui::End();
 }
@@ -418,7 +425,8 @@ void App::drawPseudoCode(const RunController& run) {
     const std::string& line = code.lines[static_cast<size_t>(i)];
     if (i == hl) {
       const ImVec2 p = ImGui::GetCursorScreenPos();
-      const ImVec2 size = ImGui::CalcTextSize(line.empty() ? " " : line.c_str());
+      const float wrap = std::max(1.0f, ImGui::GetContentRegionAvail().x);
+      const ImVec2 size = ImGui::CalcTextSize(line.empty() ? " " : line.c_str(), nullptr, false, wrap);
       dl->AddRectFilled(ImVec2(p.x - 2, p.y), ImVec2(p.x + std::max(size.x, ImGui::GetContentRegionAvail().x), p.y + size.y),
                         hlColor);
       if (run.stepsTaken() != 0 && ImGui::GetScrollMaxY() > 0) ImGui::SetScrollHereY(0.5f);
@@ -430,11 +438,9 @@ void App::drawPseudoCode(const RunController& run) {
 void App::drawLog(const RunController& run) {
   const bool atBottom = ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 2.0f;
   if (run.log().empty()) ImGui::TextDisabled("Press Space to run, N to step one expansion.");
-  ImGuiListClipper clipper;
-  clipper.Begin(static_cast<int>(run.log().size()));
-  while (clipper.Step())
-    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i)
-      ImGui::TextUnformatted(run.log()[static_cast<size_t>(i)].c_str());
+  // Wrapped lines differ in height, which a list clipper cannot skip over:
+  // every line is laid out (the log keeps at most kMaxLogLines).
+  for (const std::string& line : run.log()) ImGui::TextUnformatted(line.c_str());
   if (atBottom) ImGui::SetScrollHereY(1.0f);
 }
 
@@ -497,20 +503,25 @@ void App::drawDialogs() {
 void App::drawHelp() {
   helpDrawn_.clear();
   if (!showHelp_) return;
-  ImGui::SetNextWindowSize(ImVec2(520, 560), ImGuiCond_FirstUseEver);
+  // Inside the screen at any size: its rows wrap instead of running off the edge.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const ImVec2 most(std::max(200.0f, display.x - 40.0f), std::max(150.0f, display.y - 60.0f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(ImGui::GetFontSize() * 36.0f, most.x), std::min(560.0f, most.y)),
+                           ImGuiCond_Appearing);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(160, 120), most);
   if (ImGui::Begin("Help", &showHelp_)) {
     ImGui::TextWrapped("replan animates grid path planners one expansion at a time. Paint walls, move S and G, "
                        "pick a planner and press Space. Paint while it runs to watch LPA* and D* Lite repair "
                        "their plans.");
     ImGui::Separator();
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-      ImGui::TableSetupColumn("Keys", ImGuiTableColumnFlags_WidthFixed);
+      ImGui::TableSetupColumn("Keys", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFontSize() * 9.0f);
       ImGui::TableSetupColumn("Action", ImGuiTableColumnFlags_WidthStretch);
       ImGui::TableHeadersRow();
       for (const HelpRow& row : helpRows()) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(row.keys.c_str());
+        ImGui::TextWrapped("%s", row.keys.c_str());
         ImGui::TableNextColumn();
         ImGui::TextWrapped("%s", row.action.c_str());
         helpDrawn_.push_back(row);
@@ -521,36 +532,41 @@ void App::drawHelp() {
   ImGui::End();
 }
 
-void App::drawSummary() {
-  if (paneCount() > 1 && anyActive() && allDone() && !summaryShownForRun_) {
-    showSummary_ = true;
-    summaryShownForRun_ = true;
-  }
-  if (!showSummary_) return;
-  ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing,
-                          ImVec2(0.5f, 0.5f));
-  if (ImGui::Begin("Run summary", &showSummary_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
-    drawCompareTable(ImGui::GetFontSize() * 38.0f);
-    // Who did best on each of the paper's metrics, among the panes that reached the goal.
-    auto best = [&](const char* what, auto value) {
-      int bi = -1;
-      double bv = kInf;
-      for (int i = 0; i < paneCount(); ++i) {
-        const NavigationResult r = pane(i).result();
-        if (r.reached && value(r) < bv) {
-          bv = value(r);
-          bi = i;
-        }
+std::vector<std::string> App::summaryLines() {
+  std::vector<std::string> lines;
+  // Who did best on each of the paper's metrics, among the panes that reached the goal.
+  auto best = [&](const char* what, auto value) {
+    int bi = -1;
+    double bv = kInf;
+    for (int i = 0; i < paneCount(); ++i) {
+      const NavigationResult r = pane(i).result();
+      if (r.reached && value(r) < bv) {
+        bv = value(r);
+        bi = i;
       }
-      if (bi >= 0) ImGui::BulletText("%s: %s (%s)", what, pane(bi).displayName().c_str(), render::formatValue(bv).c_str());
-    };
-    best("Fewest expansions", [](const NavigationResult& r) { return static_cast<double>(r.expanded); });
-    best("Cheapest trajectory", [](const NavigationResult& r) { return r.cost; });
-    best("Least planning time (ms)", [](const NavigationResult& r) { return r.planningMillis; });
-    for (int i = 0; i < paneCount(); ++i)
-      if (!pane(i).result().reached)
-        ImGui::BulletText("%s: %s", pane(i).displayName().c_str(), pane(i).statusText().c_str());
+    }
+    if (bi >= 0) lines.push_back(std::string(what) + ": " + pane(bi).displayName() + " (" + render::formatValue(bv) + ")");
+  };
+  best("Fewest expansions", [](const NavigationResult& r) { return static_cast<double>(r.expanded); });
+  best("Cheapest trajectory", [](const NavigationResult& r) { return r.cost; });
+  best("Least planning time (ms)", [](const NavigationResult& r) { return r.planningMillis; });
+  for (int i = 0; i < paneCount(); ++i)
+    if (!pane(i).result().reached) lines.push_back(pane(i).displayName() + ": " + pane(i).statusText());
+  return lines;
+}
+
+// The summary sits in a strip the grid window keeps free below the panes and
+// the comparison table (summaryRect_), so it never covers a pane.
+void App::drawSummary() {
+  if (!showSummary_ || summaryRect_.height() < 1.0f) return;
+  ImGui::SetNextWindowPos(summaryRect_.min);
+  ImGui::SetNextWindowSize(ImVec2(summaryRect_.width(), summaryRect_.height()));
+  if (ImGui::Begin("Run summary", &showSummary_,
+                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar)) {
+    ImGui::PushTextWrapPos(0.0f);
+    for (const std::string& line : summaryLines()) ImGui::BulletText("%s", line.c_str());
+    ImGui::PopTextWrapPos();
   }
   ImGui::End();
 }

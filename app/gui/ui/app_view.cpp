@@ -15,36 +15,6 @@ namespace {
 std::string fmt(double v) { return render::formatValue(v); }
 }  // namespace
 
-std::vector<render::Rect> layoutPanesFor(const render::Rect& area, int count, int gridW, int gridH, float titleH,
-                                         float gap) {
-  count = std::clamp(count, 1, 4);
-  // Columns x rows that hold `count` panes; keep the one with the largest cells.
-  int bestCols = count, bestRows = 1;
-  float bestCell = -1.0f;
-  for (int cols = 1; cols <= count; ++cols) {
-    const int rows = (count + cols - 1) / cols;
-    if ((cols - 1) * rows >= count) continue;  // a whole empty column
-    const float pw = (area.width() - gap * static_cast<float>(cols - 1)) / static_cast<float>(cols);
-    const float ph = (area.height() - gap * static_cast<float>(rows - 1)) / static_cast<float>(rows) - titleH;
-    const float cell = std::min(pw / static_cast<float>(std::max(1, gridW)), ph / static_cast<float>(std::max(1, gridH)));
-    if (cell > bestCell * 1.02f) {  // prefer fewer columns only when clearly better
-      bestCell = cell;
-      bestCols = cols;
-      bestRows = rows;
-    }
-  }
-  std::vector<render::Rect> out;
-  const float cw = (area.width() - gap * static_cast<float>(bestCols - 1)) / static_cast<float>(bestCols);
-  const float ch = (area.height() - gap * static_cast<float>(bestRows - 1)) / static_cast<float>(bestRows);
-  for (int i = 0; i < count; ++i) {
-    const int c = i % bestCols, r = i / bestCols;
-    const float x = std::floor(area.min.x + static_cast<float>(c) * (cw + gap));
-    const float y = std::floor(area.min.y + static_cast<float>(r) * (ch + gap));
-    out.push_back({{x, y}, {std::floor(x + cw), std::floor(y + ch)}});
-  }
-  return out;
-}
-
 void App::frame() {
   const auto t0 = std::chrono::steady_clock::now();
   ImGuiIO& io = ImGui::GetIO();
@@ -96,16 +66,25 @@ void App::drawGridWindow(const render::Rect& area) {
   const float pad = 6.0f;
   const float statusH = ImGui::GetTextLineHeightWithSpacing() + 4.0f;
   const float tableH = paneCount() > 1 ? ImGui::GetTextLineHeightWithSpacing() * (paneCount() + 1.6f) + 8.0f : 0.0f;
+  // A finished comparison opens the run summary once, in a strip of its own.
+  if (paneCount() > 1 && anyActive() && allDone() && !summaryShownForRun_) {
+    showSummary_ = true;
+    summaryShownForRun_ = true;
+  }
+  const ImGuiStyle& gs = ImGui::GetStyle();
+  const float summaryH =
+      showSummary_ ? ImGui::GetFrameHeight() + gs.WindowPadding.y * 2.0f +
+                         ImGui::GetTextLineHeightWithSpacing() * static_cast<float>(std::max<size_t>(1, summaryLines().size()))
+                   : 0.0f;
   render::LegendKeys legendKeys;
   for (const auto& p : panes_)  // the selected planners, also before a run starts
     if (const PlannerInfo* info = p->run.info()) legendKeys.add(*info);
   const float legendW = area.width() - 2 * pad;
   const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), legendW, style, legendKeys).y;
   const render::Rect panesArea{{area.min.x + pad, area.min.y + pad},
-                               {area.max.x - pad, area.max.y - statusH - tableH - legendH - 2 * pad}};
+                               {area.max.x - pad, area.max.y - statusH - tableH - summaryH - legendH - 2 * pad}};
   panesArea_ = panesArea;
-  const std::vector<render::Rect> rects = layoutPanesFor(panesArea, paneCount(), doc_.grid.width(), doc_.grid.height(),
-                                                        render::paneTitleHeight(style));
+  const std::vector<render::Rect> rects = render::layoutPanes(panesArea, paneCount());
   for (int i = 0; i < paneCount(); ++i) {
     Pane& p = *panes_[static_cast<size_t>(i)];
     p.rect = rects[static_cast<size_t>(i)];
@@ -142,6 +121,7 @@ void App::drawGridWindow(const render::Rect& area) {
     drawCompareTable(area.width() - 2 * pad);
     y += tableH;
   }
+  summaryRect_ = showSummary_ ? render::Rect{{area.min.x + pad, y}, {area.max.x - pad, y + summaryH}} : render::Rect{};
   ImGui::SetCursorScreenPos(ImVec2(area.min.x + pad, area.max.y - statusH + 2.0f));
   const ImVec4 text = ImGui::ColorConvertU32ToFloat4(style.theme.text);
   std::string status = doc_.displayName() + (doc_.dirty ? "*" : "") + "  " + std::to_string(doc_.grid.width()) + "x" +

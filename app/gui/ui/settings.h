@@ -14,7 +14,7 @@ namespace replan::ui {
 
 struct Settings {
   std::string theme = "dark";  // "dark" or "light"
-  bool presentation = false;   // larger fonts + light theme
+  bool presentation = false;   // larger fonts, cell numbers and markers; starts in the light theme
   int windowWidth = 1400;
   int windowHeight = 900;
   float speed = 20.0f;         // expansions (or moves) per second
