@@ -130,7 +130,7 @@ CellTextFit fitCellText(const DrawStyle& st, float cs, std::span<const std::stri
   const float perPx = widestLine(big, ref, lines) / ref;  // text width per pixel of font size
   float want = std::min({st.maxCellTextPx * st.scale, cs * kTextFillH / static_cast<float>(rows),
                          perPx > 0.0f ? cs * kTextFillW / perPx : FLT_MAX});
-  const float minimum = st.minCellTextPx * st.scale;
+  const float minimum = st.minCellTextPx;
   if (want < minimum) return out;
   if (!sizes.empty() && want <= sizes.back()->FontSize + 0.25f) {
     // The largest native raster no larger than wanted that fits the width
@@ -340,7 +340,7 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
   const int rows = std::max(1, static_cast<int>(fields.size()));
   // Numbers show where a block of `rows` lines of the readable minimum fits a cell.
   const bool numbers = usePlanner && st.showCellText && cs >= st.minTextCellPx &&
-                       cs * kTextFillH / static_cast<float>(rows) >= st.minCellTextPx * st.scale - 0.01f;
+                       cs * kTextFillH / static_cast<float>(rows) >= st.minCellTextPx - 0.01f;
   const float sc = st.scale;
   if (st.showTrail)
     addCellPolyline(dl, xf, world, scene.trail, th.trail,

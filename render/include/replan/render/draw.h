@@ -30,7 +30,8 @@ struct DrawStyle {
   float uiFontSize = 15.0f;
   float minTextCellPx = 28.0f;   // cells at least this big show f / g / h (and rhs)
   // Cell numbers fill most of the cell (their block of lines), between these
-  // sizes in pixels (times `scale`); where they would be smaller they are left out.
+  // sizes in pixels (the cap times `scale`); where they would be smaller
+  // than the minimum they are left out.
   float minCellTextPx = 8.0f;
   float maxCellTextPx = 40.0f;
   // Start, goal and agent markers are at least this many pixels across
