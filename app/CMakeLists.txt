@@ -5,6 +5,8 @@ add_library(replan_headless STATIC headless/offscreen.cpp headless/png.cpp headl
 target_include_directories(replan_headless PUBLIC headless)
 target_link_libraries(replan_headless PUBLIC replan_render PkgConfig::IMGUI PkgConfig::OSMESA ZLIB::ZLIB Threads::Threads)
 
+add_subdirectory(video)
+
 # replan-cli: the headless command line (planners, solve, navigate, bench,
 # render). It links no GL library, so it starts in a few milliseconds: the
 # commands that draw (render, bench --plot) are in replan-cli-render (cli/gl/,
@@ -17,7 +19,7 @@ target_link_libraries(replan_cli_common PUBLIC replan_core)
 
 file(GLOB REPLAN_CLI_GL_SOURCES CONFIGURE_DEPENDS cli/gl/*.cpp)
 add_executable(replan-cli-render ${REPLAN_CLI_GL_SOURCES})
-target_link_libraries(replan-cli-render PRIVATE replan_cli_common replan_render replan_headless)
+target_link_libraries(replan-cli-render PRIVATE replan_cli_common replan_render replan_headless replan_video)
 
 add_executable(replan-cli cli/main.cpp)
 target_link_libraries(replan-cli PRIVATE replan_cli_common)

@@ -6,6 +6,8 @@ packages=(
   cmake g++ make pkg-config git          # toolchain
   libimgui-dev libglfw3-dev libgl-dev    # GUI: Dear ImGui 1.86, GLFW, OpenGL
   libosmesa6-dev libstb-dev zlib1g-dev   # headless rendering and PNG writing (zlib: fast PNG encoder)
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev  # MP4 / WebM / GIF export (FFmpeg 5.1)
+  ffmpeg                                 # ffprobe, for checking exported videos by hand
   catch2 libbenchmark-dev                # tests and micro-benchmarks
   xvfb xauth xdotool imagemagick         # GUI smoke test under a virtual display
   clang libclang-rt-14-dev               # sanitizers and libFuzzer

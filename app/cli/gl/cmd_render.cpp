@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <iostream>
 #include <memory>
 #include <regex>
@@ -22,10 +24,13 @@
 #include "offscreen.h"
 #include "output.h"
 #include "png.h"
+#include "progress.h"
 #include "replan/map_io.h"
 #include "replan/registry.h"
 #include "replan/render/draw.h"
 #include "replan/world_changes.h"
+#include "video_out.h"
+#include "video_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -88,10 +93,25 @@ int run(const Args& args) {
   if (args.has("changes")) changes = loadWorldChanges(args.str("changes"), &world);
   std::vector<SearchOptions> searches;  // per planner: a parameter one planner lacks is refused here, not mid-export
   for (const PlannerInfo* info : infos) searches.push_back(searchOptionsOf(args, *info, infos.size() == 1));
+  const std::optional<video::Format> videoFormat = videoFormatOfOut("--out", args.str("out"));
+  int fps = 30;
+  if (args.has("fps")) {
+    if (!videoFormat) throw ArgError(std::string("--fps: only for a video file --out (") + video::kVideoExtensions + ")");
+    const int maxFps = *videoFormat == video::Format::Gif ? video::VideoWriter::kMaxGifFps : video::VideoWriter::kMaxFps;
+    fps = static_cast<int>(args.integer("fps", video::VideoWriter::kMinFps, maxFps));
+  }
   // Every option is checked: only now is anything created. Frames go to a
-  // staging folder that replaces --out once the export is complete.
-  ExportDir out = ExportDir::prepare("--out", args.str("out"), isFrameName);
-  const fs::path& outDir = out.target();
+  // staging folder that replaces --out once the export is complete (a video
+  // to a temporary file renamed into place).
+  std::optional<ExportDir> out;
+  fs::path outPath;
+  if (videoFormat) {
+    outPath = prepareVideoFile("--out", args.str("out"));
+  } else {
+    out.emplace(ExportDir::prepare("--out", args.str("out"), isFrameName));
+    outPath = out->target();
+  }
+  const fs::path& outDir = outPath;
 
   // --- run ------------------------------------------------------------------------
   // The context outlives the panes: their textures are freed with it current.
@@ -100,11 +120,19 @@ int run(const Args& args) {
   style.fillBackground = false;  // endFrame clears to the theme's background
   std::vector<std::unique_ptr<headless::NavPane>> panes;
   std::vector<render::GridRenderer> renderers(infos.size());
-  for (size_t i = 0; i < infos.size(); ++i)
-    panes.push_back(std::make_unique<headless::NavPane>(*infos[i], world, start, goal, searches[i], navOptions, changes));
+  auto makePanes = [&] {
+    std::vector<std::unique_ptr<headless::NavPane>> made;
+    for (size_t i = 0; i < infos.size(); ++i)
+      made.push_back(std::make_unique<headless::NavPane>(*infos[i], world, start, goal, searches[i], navOptions, changes));
+    return made;
+  };
+  panes = makePanes();
 
   const unsigned cores = std::thread::hardware_concurrency();
-  headless::PngWriter writer(cores > 2 ? 2 : 1, 1);
+  headless::PngWriter writer(videoFormat ? 0 : cores > 2 ? 2 : 1, 1);
+  std::unique_ptr<video::VideoWriter> videoOut;
+  uint64_t totalFrames = 0;  // known up front for a video (a dry run), for the progress bar
+  Progress progress("render", std::chrono::seconds(1));
   uint64_t frames = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = processCpuSeconds();
@@ -116,40 +144,67 @@ int run(const Args& args) {
     ImDrawList* dl = gl.beginFrame();
     render::drawFrame(dl, {{0, 0}, {static_cast<float>(width), static_cast<float>(height)}}, inputs, style, legend);
     const std::vector<uint8_t>& px = gl.endFrame(style.theme.background);
-    std::vector<uint8_t> copy = writer.takeBuffer();
-    copy.assign(px.begin(), px.end());
-    writer.write((out.staging() / frameName(frames)).string(), std::move(copy), width, height);
-    ++frames;
+    if (videoOut) {
+      videoOut->addFrame(px.data(), width, height);
+      ++frames;
+      progress.update(frames, totalFrames, std::to_string(frames) + "/" + std::to_string(totalFrames) + " frames");
+    } else {
+      std::vector<uint8_t> copy = writer.takeBuffer();
+      copy.assign(px.begin(), px.end());
+      writer.write((out->staging() / frameName(frames)).string(), std::move(copy), width, height);
+      ++frames;
+    }
     for (auto& p : panes) p->clearUpdated();
   };
-  auto allDone = [&] {
-    for (auto& p : panes)
-      if (!p->done()) return false;
-    return true;
-  };
-
-  try {
-    uint64_t ticks = 0, ticksSinceFrame = 1;
-    if (maxFrames > 1) {  // the initial state, unless the one frame allowed is the final one
-      writeFrame();
+  // Steps `ps` through the run, calling `frame` for every frame exported.
+  auto play = [&](std::vector<std::unique_ptr<headless::NavPane>>& ps, const std::function<void()>& frame) {
+    auto allDone = [&] {
+      for (auto& p : ps)
+        if (!p->done()) return false;
+      return true;
+    };
+    uint64_t ticks = 0, ticksSinceFrame = 1, emitted = 0;
+    auto emit = [&] {
+      frame();
+      ++emitted;
       ticksSinceFrame = 0;
-    }
+    };
+    if (maxFrames > 1) emit();  // the initial state, unless the one frame allowed is the final one
     while (!allDone()) {
-      for (auto& p : panes) p->step();
+      for (auto& p : ps) p->step();
       ++ticks;
       ++ticksSinceFrame;
-      if (ticks % every == 0 && frames + 1 < maxFrames && !allDone()) {
-        writeFrame();
-        ticksSinceFrame = 0;
-      }
+      if (ticks % every == 0 && emitted + 1 < maxFrames && !allDone()) emit();
     }
     if (ticksSinceFrame > 0) {
       // The final state: the whole trajectory, without step highlights, so it
       // is the same picture whatever --every and --max-frames were.
-      for (auto& p : panes) p->clearUpdated();
-      writeFrame();
+      for (auto& p : ps) p->clearUpdated();
+      emit();
     }
+  };
+
+  try {
+    if (videoFormat) {
+      {
+        auto dry = makePanes();  // the planners alone are fast next to drawing and encoding
+        play(dry, [&] { ++totalFrames; });
+      }
+      video::VideoOptions vo;
+      vo.fps = fps;
+      vo.note = [](const std::string& text) { std::cerr << "replan-cli render: note: " << text << "\n"; };
+      videoOut = std::make_unique<video::VideoWriter>(outPath.string(), width, height, vo);
+    }
+    play(panes, writeFrame);
+    if (videoOut) videoOut->finish();
     writer.finish();
+    progress.finish();
+  } catch (const video::VideoError& e) {
+    progress.interrupt();
+    videoOut.reset();  // removes the temporary file
+    std::error_code ec;
+    throw OutputError("writing " + outPath.filename().string() + ": " + e.reason() + " (export stopped; " +
+                      outPath.string() + (fs::exists(outPath, ec) ? " is unchanged)" : " was not created)"));
   } catch (const headless::PngFileError& e) {
     // Stops at the first failed frame; `out` removes the staging folder, so
     // the previous export stays as it was.
@@ -157,7 +212,7 @@ int run(const Args& args) {
     throw OutputError("writing " + fs::path(e.path()).filename().string() + ": " + e.reason() + " (export stopped; " +
                       outDir.string() + (fs::exists(outDir, ec) ? " is unchanged)" : " was not created)"));
   }
-  out.commit();
+  if (out) out->commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpuMs = (processCpuSeconds() - cpu0) * 1000.0;
 
@@ -172,29 +227,38 @@ int run(const Args& args) {
   }
   // CPU per frame as well: on a shared machine the wall-clock rate mostly
   // measures the other processes.
-  char rate[200];
+  const std::string encoding =
+      videoOut ? std::string(video::formatName(*videoFormat)) + " " + videoOut->codecName() : std::string("PNG");
+  char rate[240];
   std::snprintf(rate, sizeof rate,
-                "replan-cli render: %llu frames of %dx%d in %.2f s = %.1f frames/s (PNG included; %.1f ms CPU per "
+                "replan-cli render: %llu frames of %dx%d in %.2f s = %.1f frames/s (%s included; %.1f ms CPU per "
                 "frame, all threads)\n",
                 static_cast<unsigned long long>(frames), width, height, secs, secs > 0 ? frames / secs : 0.0,
-                frames ? cpuMs / static_cast<double>(frames) : 0.0);
+                encoding.c_str(), frames ? cpuMs / static_cast<double>(frames) : 0.0);
   std::cerr << rate << std::flush;
   // Last, on stdout: where the frames are.
-  print("wrote %llu frames to %s (%s .. %s)\n", static_cast<unsigned long long>(frames), outDir.c_str(),
-        frameName(0).c_str(), frameName(frames - 1).c_str());
+  if (videoOut)
+    print("wrote %llu frames to %s (%s, %s, %dx%d, %d frames/s)\n", static_cast<unsigned long long>(frames),
+          outDir.c_str(), video::formatName(*videoFormat), videoOut->codecName().c_str(), videoOut->width(),
+          videoOut->height(), fps);
+  else
+    print("wrote %llu frames to %s (%s .. %s)\n", static_cast<unsigned long long>(frames), outDir.c_str(),
+          frameName(0).c_str(), frameName(frames - 1).c_str());
   return 0;
 }
 
 }  // namespace
 
 int cmdRender(int argc, char** argv) {
-  Args args("render", "export PNG frames of a navigation run, drawn headlessly (OSMesa)");
+  Args args("render", "export a navigation run as PNG frames or a video (MP4, WebM, GIF), drawn headlessly (OSMesa)");
   args.optional("map", "FILE", "MovingAI .map file (default: the built-in 24x16 demo map)")
       .optional("start", "X,Y", "start cell, x = column, y = row (required with --map; demo: 2,8)")
       .optional("goal", "X,Y", "goal cell (required with --map; demo: 21,8)")
       .optional("planner", "ID[,ID...]", "planner id(s); 2 to 4 ids run side by side, stepped together", demoPlanner().id)
-      .required("out", "DIR", "folder for frame_00000.png, frame_00001.png, ...; replaced as a whole once the export is "
-                              "complete, so it must be new, empty or hold only an earlier export's frames")
+      .required("out", "DIR|FILE", "folder for frame_00000.png, frame_00001.png, ...; replaced as a whole once the "
+                                   "export is complete, so it must be new, empty or hold only an earlier export's "
+                                   "frames. Or a video file: .mp4 (H.264), .webm (VP9) or .gif, written once complete")
+      .optional("fps", "N", "frames per second of a video file (1..120; GIF 1..50; default 30)")
       .optional("size", "WxH", "image size in pixels", "800x800")
       .optional("every", "K", "one frame every K steps (a step = one expansion or one agent move)", "1")
       .optional("max-frames", "N", "at most N frames; the last one is always the final state", "10000")

@@ -1,0 +1,86 @@
+// Video and GIF files from RGBA frames, encoded with FFmpeg's libraries
+// (libavcodec, libavformat, libswscale): no intermediate PNG files. GL-free,
+// so both `replan-cli render` and the GUI's Record use it.
+//
+//   VideoWriter w("run.mp4", 800, 800, {30});
+//   for (...) w.addFrame(rgba, 800, 800);   // RGBA8, top row first
+//   w.finish();                             // run.mp4 appears only now
+//
+// The file is written under a temporary name beside the target
+// (.run.mp4.partial-PID-N) and renamed into place by finish(); a writer
+// destroyed without finish() (an error, an exception) removes it, so the
+// target is either the complete new file or whatever it was before.
+// Formats by extension: .mp4 H.264 (libx264; MPEG-4 part 2 where libavcodec
+// has no H.264 encoder, with a note), .webm VP9 (else VP8), .gif 255-colour
+// palette without dithering. MP4 and WebM are yuv420p, so odd sizes are padded
+// to even by repeating the last column/row.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace replan::video {
+
+enum class Format { Mp4, WebM, Gif };
+
+// By extension, any case: ".mp4", ".webm", ".gif"; nullopt otherwise.
+std::optional<Format> formatForPath(const std::string& path);
+const char* formatName(Format f);           // "MP4", "WebM", "GIF"
+inline const char* kVideoExtensions = ".mp4, .webm or .gif";
+
+// Opening, encoding or writing failed: what() is "PATH: reason".
+class VideoError : public std::runtime_error {
+ public:
+  VideoError(std::string path, std::string reason)
+      : std::runtime_error(path + ": " + reason), path_(std::move(path)), reason_(std::move(reason)) {}
+  const std::string& path() const { return path_; }
+  const std::string& reason() const { return reason_; }  // e.g. "No space left on device"
+
+ private:
+  std::string path_, reason_;
+};
+
+struct VideoOptions {
+  int fps = 30;
+  // Remarks that are not errors (the MPEG-4 fallback); null = dropped.
+  std::function<void(const std::string&)> note;
+};
+
+class VideoWriter {
+ public:
+  static constexpr int kMinFps = 1, kMaxFps = 120;
+  static constexpr int kMaxGifFps = 50;  // GIF delays are 1/100 s; players slow faster ones down
+  // A GIF holds back frames up to this many bytes to choose its palette from
+  // (all frames of a short run), then fixes it.
+  static constexpr size_t kGifPaletteBudget = 256u << 20;
+
+  // Throws std::invalid_argument for an unknown extension or a bad size/fps,
+  // VideoError if the encoder or the temporary file cannot be set up.
+  VideoWriter(const std::string& path, int width, int height, const VideoOptions& options = {});
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  // A frame of any size: one that differs from the writer's is scaled to it.
+  // Throws VideoError (the writer is then unusable; the target is untouched).
+  void addFrame(const uint8_t* rgba, int width, int height);
+  // Flushes the encoder, closes and renames the file into place. VideoError on failure.
+  void finish();
+
+  Format format() const;
+  const std::string& codecName() const;  // "libx264", "mpeg4", "libvpx-vp9", "gif", ...
+  const std::string& path() const;
+  uint64_t frames() const;
+  int width() const;   // of the stream (even for MP4/WebM)
+  int height() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace replan::video
