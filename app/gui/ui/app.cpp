@@ -515,6 +515,12 @@ render::GridScene App::sceneFor(const Pane& p) const {
 }
 
 void App::writePanesPng(const std::string& path) {
+  int w = 0, h = 0;
+  const std::vector<uint8_t> rgba = capturePanes(w, h);
+  writePngFile(path, rgba, w, h);
+}
+
+std::vector<uint8_t> App::capturePanes(int& width, int& height) {
   // The panes as laid out on screen (or 800x600 before the first frame), with the legend below.
   const render::DrawStyle style = drawStyle();
   render::Rect area = panesArea_;
@@ -544,7 +550,9 @@ void App::writePanesPng(const std::string& path) {
     }
     render::drawLegend(dl, ImVec2(pad, area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style, legendKeys);
   });
-  writePngFile(path, rgba, w, h);
+  width = w;
+  height = h;
+  return rgba;
 }
 
 void App::captureRecordingFrame() {
@@ -552,16 +560,46 @@ void App::captureRecordingFrame() {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05d.png", recordFrame_);
   try {
-    writePanesPng((fs::path(recordDir_) / name).string());
+    if (recordingVideo_) {
+      int w = 0, h = 0;
+      const std::vector<uint8_t> rgba = capturePanes(w, h);
+      if (!recordVideo_) {  // the first frame's size is the video's; later frames are scaled to it
+        video::VideoOptions options;
+        options.fps = std::clamp(static_cast<int>(std::lround(settings_.speed)), video::VideoWriter::kMinFps,
+                                 video::VideoWriter::kMaxGifFps);  // plays at the speed it was watched
+        recordVideo_ = std::make_unique<video::VideoWriter>(recordDir_, w, h, options);
+      }
+      recordVideo_->addFrame(rgba.data(), w, h);
+    } else {
+      writePanesPng((fs::path(recordDir_) / name).string());
+    }
     ++recordFrame_;
   } catch (const std::exception& e) {
     recording_ = false;
+    recordVideo_.reset();  // removes its unfinished file
     reportError("recording stopped after " + std::to_string(recordFrame_) + " frames: " + e.what());
   }
 }
 
 void App::startRecording(const std::string& dir) {
   std::error_code ec;
+  if (video::formatForPath(dir) && !fs::is_directory(dir, ec)) {
+    const fs::path parent = fs::absolute(dir, ec).parent_path();
+    if (!fs::is_directory(parent, ec)) {
+      reportError("cannot record into " + dir + ": " + parent.string() + " is not a folder");
+      return;
+    }
+    recordDir_ = dir;
+    settings_.recordDir = parent.string();
+    recording_ = true;
+    recordingVideo_ = true;
+    recordVideo_.reset();
+    recordFrame_ = 0;
+    setMessage("recording into " + dir + " (one frame per step; written when the recording stops)");
+    captureRecordingFrame();
+    return;
+  }
+  recordingVideo_ = false;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) {
     reportError("cannot record into " + dir + (ec ? ": " + ec.message() : ": not a folder"));
@@ -578,6 +616,16 @@ void App::startRecording(const std::string& dir) {
 void App::stopRecording() {
   if (!recording_) return;
   recording_ = false;
+  if (recordingVideo_) {
+    try {
+      if (recordVideo_) recordVideo_->finish();
+      recordVideo_.reset();
+    } catch (const std::exception& e) {
+      recordVideo_.reset();
+      reportError("recording failed: " + std::string(e.what()) + " (" + recordDir_ + " not written)");
+      return;
+    }
+  }
   inform("recorded " + std::to_string(recordFrame_) + " frames into " + recordDir_);
 }
 

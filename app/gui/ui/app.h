@@ -22,6 +22,7 @@
 #include "run_controller.h"
 #include "settings.h"
 #include "shortcuts.h"
+#include "video_writer.h"
 
 namespace replan::ui {
 
@@ -216,6 +217,7 @@ class App {
   render::DrawStyle drawStyle() const;
   void captureRecordingFrame();
   void writePanesPng(const std::string& path);  // throws on failure
+  std::vector<uint8_t> capturePanes(int& width, int& height);  // RGBA of what writePanesPng writes
   void markEdited();
   // A status note when the undo history dropped its oldest edits (its byte or count cap).
   void noteDroppedHistory();
@@ -325,8 +327,10 @@ class App {
   std::string appliedTheme_;
 
   bool recording_ = false;
-  std::string recordDir_;
+  std::string recordDir_;  // the folder of PNG frames, or the video file
   int recordFrame_ = 0;
+  bool recordingVideo_ = false;                  // into a .mp4, .webm or .gif file
+  std::unique_ptr<video::VideoWriter> recordVideo_;  // made at the first frame (its size)
   bool screenshotRequested_ = false;
   std::vector<std::unique_ptr<render::GridRenderer>> captureRenderers_;
 

@@ -131,7 +131,9 @@ void App::requestSave(const std::string& path) {
 }
 
 void App::requestRecording(const std::string& dir) {
-  if (recordedFramesIn(dir) > 0) {
+  std::error_code ec;
+  const bool videoFile = video::formatForPath(dir) && !fs::is_directory(dir, ec);
+  if (videoFile ? fs::exists(dir, ec) : recordedFramesIn(dir) > 0) {
     overwriteTarget_ = dir;
     overwriteAction_ = FileAction::RecordDir;
     openOverwritePopup_ = true;
@@ -239,6 +241,7 @@ bool App::finishQuit(bool discard) {
 void App::shutdown() {
   if (shutDown_) return;
   shutDown_ = true;
+  stopRecording();  // a video is written only now
   settleAutosave();
   if (options_.persist && !persisted_) {
     // Nobody can be asked any more (the host ended without requestQuit, or a
@@ -472,7 +475,11 @@ void App::drawFilePrompts() {
     openOverwritePopup_ = false;
   }
   if (ImGui::BeginPopupModal(kOverwritePopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    if (overwriteAction_ == FileAction::RecordDir) {
+    if (overwriteAction_ == FileAction::RecordDir && video::formatForPath(overwriteTarget_) &&
+        !fs::is_directory(overwriteTarget_)) {
+      ImGui::Text("%s already exists.", overwriteTarget_.c_str());
+      ImGui::TextUnformatted("Replace it with a new recording (when the recording stops)?");
+    } else if (overwriteAction_ == FileAction::RecordDir) {
       ImGui::Text("%s already holds %d recorded frames.", overwriteTarget_.c_str(), recordedFramesIn(overwriteTarget_));
       ImGui::TextUnformatted("Record over them (from frame_00000.png on)?");
     } else {

@@ -18,6 +18,9 @@ namespace replan::ui {
 
 namespace {
 
+// A folder gets PNG frames; a typed file name ending in .mp4, .webm or .gif gets one video.
+constexpr const char* kRecordDialogTitle = "Record frames into a folder, or into a .mp4, .webm or .gif file";
+
 void fixedWindow(const char* name, const render::Rect& r) {
   ImGui::SetNextWindowPos(r.min);
   ImGui::SetNextWindowSize(ImVec2(r.width(), r.height()));
@@ -109,12 +112,12 @@ void App::drawMenuBar() {
     item("Save", Command::Save);
     item("Save as...", Command::SaveAs);
     ImGui::Separator();
-    if (ImGui::MenuItem(recording_ ? "Stop recording" : "Record frames...",
+    if (ImGui::MenuItem(recording_ ? "Stop recording" : "Record...",
                         recording_ ? shortcutText(Command::Cancel) : nullptr)) {
       if (recording_) stopRecording();
       else {
         fileAction_ = FileAction::RecordDir;
-        fileDialog_.open(FileDialog::Mode::Folder, "Record frames into folder", settings_.recordDir);
+        fileDialog_.open(FileDialog::Mode::Folder, kRecordDialogTitle, settings_.recordDir);
       }
     }
     item("Screenshot", Command::Screenshot);
@@ -309,7 +312,7 @@ void App::drawRunSection() {
     if (recording_) stopRecording();
     else {
       fileAction_ = FileAction::RecordDir;
-      fileDialog_.open(FileDialog::Mode::Folder, "Record frames into folder", settings_.recordDir);
+      fileDialog_.open(FileDialog::Mode::Folder, kRecordDialogTitle, settings_.recordDir);
     }
   }
   ImGui::SliderFloat("Speed", &settings_.speed, kMinSpeed, kMaxSpeed, "%.0f steps/s", ImGuiSliderFlags_Logarithmic);
