@@ -11,6 +11,9 @@ if(TARGET replan_ui AND TARGET replan_headless)
     target_compile_definitions(${name} PRIVATE
       REPLAN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
       REPLAN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/gui_output")
+    if(name STREQUAL "gui_record_video_test")  # decodes the recording with libavformat/libavcodec
+      target_link_libraries(${name} PRIVATE PkgConfig::LIBAV)
+    endif()
     catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
