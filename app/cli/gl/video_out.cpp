@@ -12,6 +12,7 @@ std::optional<video::Format> videoFormatOfOut(const std::string& option, const s
   std::error_code ec;
   if (fs::is_directory(target, ec)) return std::nullopt;  // an earlier export, whatever its name
   if (const auto f = video::formatForPath(target)) return f;
+  if (fs::exists(fs::symlink_status(target, ec))) return std::nullopt;  // ExportDir says what is wrong with it
   const std::string ext = fs::path(target).extension().string();
   if (ext.empty() || ext == ".png" || ext == ".PNG") return std::nullopt;
   throw ArgError(option + " " + target + ": unknown output type '" + ext + "'; give a folder for PNG frames or a " +
