@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "async_video_writer.h"
 #include "gif_palette.h"
 #include "png.h"
 #include "run_cli.h"
@@ -247,6 +248,28 @@ TEST_CASE("VideoWriter: the file appears only at finish(); a writer dropped unfi
   CHECK_THROWS_AS(video::VideoWriter((dir / "missing" / "w.gif").string(), 64, 48), video::VideoError);
   video::VideoWriter empty((dir / "e.gif").string(), 8, 8);
   CHECK_THROWS_AS(empty.finish(), video::VideoError);
+}
+
+TEST_CASE("AsyncVideoWriter encodes every queued frame in order; dropped unfinished it leaves nothing",
+          "[render][video]") {
+  const fs::path dir = scratch() / "async";
+  fs::create_directories(dir);
+  {
+    video::AsyncVideoWriter w((dir / "dropped.gif").string(), 40, 30, atFps(10), 2);
+    for (int i = 0; i < 6; ++i) w.addFrame(stripes(40, 30, 3, i), 40, 30);
+  }
+  CHECK(fs::is_empty(dir));
+  video::AsyncVideoWriter w((dir / "a.gif").string(), 40, 30, atFps(10), 2);
+  for (int i = 0; i < 9; ++i) {
+    std::vector<uint8_t> buffer = w.takeBuffer();
+    const auto px = stripes(40, 30, 3, i);
+    buffer.assign(px.begin(), px.end());
+    w.addFrame(std::move(buffer), 40, 30);
+  }
+  w.finish();
+  const video_test::Probe p = video_test::probe((dir / "a.gif").string(), true);
+  REQUIRE(p.frames == 9);
+  for (int i = 0; i < 9; ++i) CHECK(p.rgba[static_cast<size_t>(i)] == stripes(40, 30, 3, i));  // 6 colours: exact
 }
 
 TEST_CASE("GifPalette keeps every colour when they fit, and the frequent ones exactly when not", "[render][video]") {

@@ -30,7 +30,7 @@
 #include "replan/render/draw.h"
 #include "replan/world_changes.h"
 #include "video_out.h"
-#include "video_writer.h"
+#include "async_video_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -130,7 +130,7 @@ int run(const Args& args) {
 
   const unsigned cores = std::thread::hardware_concurrency();
   headless::PngWriter writer(videoFormat ? 0 : cores > 2 ? 2 : 1, 1);
-  std::unique_ptr<video::VideoWriter> videoOut;
+  std::unique_ptr<video::AsyncVideoWriter> videoOut;  // encodes while the next frame is drawn
   uint64_t totalFrames = 0;  // known up front for a video (a dry run), for the progress bar
   Progress progress("render", std::chrono::seconds(1));
   uint64_t frames = 0;
@@ -145,7 +145,9 @@ int run(const Args& args) {
     render::drawFrame(dl, {{0, 0}, {static_cast<float>(width), static_cast<float>(height)}}, inputs, style, legend);
     const std::vector<uint8_t>& px = gl.endFrame(style.theme.background);
     if (videoOut) {
-      videoOut->addFrame(px.data(), width, height);
+      std::vector<uint8_t> copy = videoOut->takeBuffer();
+      copy.assign(px.begin(), px.end());
+      videoOut->addFrame(std::move(copy), width, height);
       ++frames;
       progress.update(frames, totalFrames, std::to_string(frames) + "/" + std::to_string(totalFrames) + " frames");
     } else {
@@ -193,7 +195,7 @@ int run(const Args& args) {
       video::VideoOptions vo;
       vo.fps = fps;
       vo.note = [](const std::string& text) { std::cerr << "replan-cli render: note: " << text << "\n"; };
-      videoOut = std::make_unique<video::VideoWriter>(outPath.string(), width, height, vo);
+      videoOut = std::make_unique<video::AsyncVideoWriter>(outPath.string(), width, height, vo);
     }
     play(panes, writeFrame);
     if (videoOut) videoOut->finish();
@@ -228,7 +230,7 @@ int run(const Args& args) {
   // CPU per frame as well: on a shared machine the wall-clock rate mostly
   // measures the other processes.
   const std::string encoding =
-      videoOut ? std::string(video::formatName(*videoFormat)) + " " + videoOut->codecName() : std::string("PNG");
+      videoOut ? std::string(video::formatName(*videoFormat)) + " " + videoOut->writer().codecName() : std::string("PNG");
   char rate[240];
   std::snprintf(rate, sizeof rate,
                 "replan-cli render: %llu frames of %dx%d in %.2f s = %.1f frames/s (%s included; %.1f ms CPU per "
@@ -239,8 +241,8 @@ int run(const Args& args) {
   // Last, on stdout: where the frames are.
   if (videoOut)
     print("wrote %llu frames to %s (%s, %s, %dx%d, %d frames/s)\n", static_cast<unsigned long long>(frames),
-          outDir.c_str(), video::formatName(*videoFormat), videoOut->codecName().c_str(), videoOut->width(),
-          videoOut->height(), fps);
+          outDir.c_str(), video::formatName(*videoFormat), videoOut->writer().codecName().c_str(), videoOut->writer().width(),
+          videoOut->writer().height(), fps);
   else
     print("wrote %llu frames to %s (%s .. %s)\n", static_cast<unsigned long long>(frames), outDir.c_str(),
           frameName(0).c_str(), frameName(frames - 1).c_str());
