@@ -241,8 +241,8 @@ int run(const Args& args) {
   // Last, on stdout: where the frames are.
   if (videoOut)
     print("wrote %llu frames to %s (%s, %s, %dx%d, %d frames/s)\n", static_cast<unsigned long long>(frames),
-          outDir.c_str(), video::formatName(*videoFormat), videoOut->writer().codecName().c_str(), videoOut->writer().width(),
-          videoOut->writer().height(), fps);
+          outDir.c_str(), video::formatName(*videoFormat), videoOut->writer().codecName().c_str(),
+          videoOut->writer().width(), videoOut->writer().height(), fps);
   else
     print("wrote %llu frames to %s (%s .. %s)\n", static_cast<unsigned long long>(frames), outDir.c_str(),
           frameName(0).c_str(), frameName(frames - 1).c_str());
@@ -272,8 +272,9 @@ int cmdRender(int argc, char** argv) {
   addConnectivityOption(args);
   addSearchOptions(args);
   args.note("Without --map, `replan-cli render --out frames` exports the demo: D* Lite walking into two walls it "
-            "could not see and repairing its plan.\nPrints the number of frames and their folder on stdout; per "
-            "planner outcome and frames/s on stderr.");
+            "could not see and repairing its plan; `--out run.mp4` (or .webm, .gif) makes it one video file.\nPrints "
+            "the number of frames and their folder or file on stdout; per planner outcome and frames/s on stderr, and "
+            "a progress bar for a video export that takes more than a second.");
   return runCommand(args, argc, argv, [&] { return run(args); });
 }
 
