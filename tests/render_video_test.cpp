@@ -250,6 +250,30 @@ TEST_CASE("VideoWriter: the file appears only at finish(); a writer dropped unfi
   CHECK_THROWS_AS(empty.finish(), video::VideoError);
 }
 
+TEST_CASE("VideoWriter falls back to the next encoder with a note (MPEG-4 part 2 where there is no H.264)",
+          "[render][video]") {
+  const fs::path dir = scratch() / "fallback";
+  fs::create_directories(dir);
+  std::string note;
+  video::VideoOptions o;
+  o.encoders = {"no-such-encoder", "mpeg4"};
+  o.note = [&](const std::string& text) { note = text; };
+  video::VideoWriter w((dir / "f.mp4").string(), 64, 48, o);
+  CHECK(w.codecName() == "mpeg4");
+  CHECK_THAT(note, Catch::Contains("no no-such-encoder encoder") && Catch::Contains("mpeg4 instead"));
+  for (int i = 0; i < 4; ++i) w.addFrame(stripes(64, 48, 4, i).data(), 64, 48);
+  w.finish();
+  const video_test::Probe p = video_test::probe((dir / "f.mp4").string());
+  CHECK(p.codec == "mpeg4");
+  CHECK(p.frames == 4);
+
+  o.encoders = {"no-such-encoder"};
+  CHECK_THROWS_WITH(video::VideoWriter((dir / "g.mp4").string(), 64, 48, o), Catch::Contains("no usable encoder"));
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  CHECK(left == std::vector<std::string>{"f.mp4"});  // no temporary file of the failed one
+}
+
 TEST_CASE("AsyncVideoWriter encodes every queued frame in order; dropped unfinished it leaves nothing",
           "[render][video]") {
   const fs::path dir = scratch() / "async";

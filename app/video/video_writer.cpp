@@ -40,7 +40,7 @@ std::string lowerExtension(const std::string& path) {
 }
 
 // Encoders in order of preference per format; the first one that opens is used.
-std::vector<const char*> encodersFor(Format f) {
+std::vector<std::string> encodersFor(Format f) {
   switch (f) {
     case Format::Mp4: return {"libx264", "mpeg4"};
     case Format::WebM: return {"libvpx-vp9", "libvpx"};
@@ -207,12 +207,12 @@ struct VideoWriter::Impl {
   }
 
   void open(const VideoOptions& options) {
-    const std::vector<const char*> names = encodersFor(format);
+    const std::vector<std::string> names = options.encoders.empty() ? encodersFor(format) : options.encoders;
     std::string tried;
-    for (const char* name : names) {
-      const AVCodec* found = avcodec_find_encoder_by_name(name);
+    for (const std::string& name : names) {
+      const AVCodec* found = avcodec_find_encoder_by_name(name.c_str());
       if (!found) {
-        tried += std::string(tried.empty() ? "" : ", ") + name + " (not in this libavcodec)";
+        tried += (tried.empty() ? "" : ", ") + name + " (not in this libavcodec)";
         continue;
       }
       AVCodecContext* c = avcodec_alloc_context3(found);
@@ -235,14 +235,13 @@ struct VideoWriter::Impl {
       av_dict_free(&opts);
       if (r < 0) {
         avcodec_free_context(&c);
-        tried += std::string(tried.empty() ? "" : ", ") + name + " (" + avError(r) + ")";
+        tried += (tried.empty() ? "" : ", ") + name + " (" + avError(r) + ")";
         continue;
       }
       enc = c;
       codec = name;
       if (name != names.front() && options.note)
-        options.note(std::string("no ") + names.front() + " encoder, " + formatName(format) + " written with " + name +
-                     " instead");
+        options.note("no " + names.front() + " encoder, " + formatName(format) + " written with " + name + " instead");
       return;
     }
     fail("no usable encoder: " + tried);

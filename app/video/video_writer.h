@@ -22,6 +22,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace replan::video {
 
@@ -48,6 +49,9 @@ struct VideoOptions {
   int fps = 30;
   // Remarks that are not errors (the MPEG-4 fallback); null = dropped.
   std::function<void(const std::string&)> note;
+  // libavcodec encoder names to try in order (empty: the format's own list,
+  // e.g. libx264 then mpeg4); any but the first one used gives a note.
+  std::vector<std::string> encoders;
 };
 
 class VideoWriter {
