@@ -174,7 +174,7 @@ TEST_CASE("render refuses an unknown --out extension and a bad --fps with exit 2
   }
   r = render(dir / "run.gif", {"--fps", "60"});  // GIF: at most 50
   CHECK(r.code == 2);
-  CHECK_THAT(r.err, Catch::Contains("--fps"));
+  CHECK_THAT(r.err, Catch::Contains("--fps 60: a GIF plays at most 50 frames/s"));
   r = render(dir / "frames", {"--fps", "10"});  // PNG frames have no rate
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("only for a video file"));

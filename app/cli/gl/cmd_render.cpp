@@ -97,8 +97,10 @@ int run(const Args& args) {
   int fps = 30;
   if (args.has("fps")) {
     if (!videoFormat) throw ArgError(std::string("--fps: only for a video file --out (") + video::kVideoExtensions + ")");
-    const int maxFps = *videoFormat == video::Format::Gif ? video::VideoWriter::kMaxGifFps : video::VideoWriter::kMaxFps;
-    fps = static_cast<int>(args.integer("fps", video::VideoWriter::kMinFps, maxFps));
+    fps = static_cast<int>(args.integer("fps", video::VideoWriter::kMinFps, video::VideoWriter::kMaxFps));
+    if (*videoFormat == video::Format::Gif && fps > video::VideoWriter::kMaxGifFps)
+      throw ArgError("--fps " + std::to_string(fps) + ": a GIF plays at most " +
+                     std::to_string(video::VideoWriter::kMaxGifFps) + " frames/s (its delays are in 1/100 s)");
   }
   // Every option is checked: only now is anything created. Frames go to a
   // staging folder that replaces --out once the export is complete (a video
