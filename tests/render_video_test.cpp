@@ -4,6 +4,8 @@
 // failed export leaves no file, temporary or partial, behind.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -100,6 +102,15 @@ TEST_CASE("render to MP4, WebM and GIF: decodable, the PNG export's frame count 
     CHECK(rate(p) == Approx(30).margin(0.5));  // the default
   }
   CHECK(tempFiles(dir) == 0);
+
+  // A killed export's temporary file (its process is gone) goes with the next export; a live one's stays.
+  std::ofstream(dir / "run.mp4.tmp.999999999.0") << "partial";
+  const std::string live = "run.mp4.tmp." + std::to_string(::getpid()) + ".0";
+  std::ofstream(dir / live) << "partial";
+  REQUIRE(render(dir / "run.mp4").code == 0);
+  CHECK(!fs::exists(dir / "run.mp4.tmp.999999999.0"));
+  CHECK(fs::exists(dir / live));
+  fs::remove(dir / live);
 }
 
 TEST_CASE("render GIF frames are the PNG frames: exact colours on all but anti-aliased pixels", "[render][video]") {

@@ -14,7 +14,8 @@ namespace replan::cli {
 // nullopt: PNG frames into a folder.
 std::optional<video::Format> videoFormatOfOut(const std::string& option, const std::string& target);
 // Checks a video target (not a folder) and creates its missing parent
-// folders; returns it absolute. ArgError if it cannot be the target.
+// folders and the temporary files killed exports left beside it; returns it
+// absolute. ArgError if it cannot be the target.
 std::filesystem::path prepareVideoFile(const std::string& option, const std::string& target);
 
 }  // namespace replan::cli
