@@ -133,17 +133,25 @@ TEST_CASE("every planner that runs on terrain keeps its descriptor's promise on 
 TEST_CASE("the heuristic is scaled by the smallest cost: every admissible one stays optimal") {
   const auto worlds = weightedWorlds(test_scale::scaled(120), 77);
   for (const PlannerInfo* info : terrainPlanners())
-    for (Heuristic h : {Heuristic::Octile, Heuristic::Euclidean, Heuristic::Chebyshev, Heuristic::Manhattan})
+    for (Heuristic h : {Heuristic::Octile, Heuristic::Euclidean, Heuristic::Chebyshev, Heuristic::Manhattan}) {
+      size_t tried = 0, checked = 0;
       for (const auto& w : worlds) {
         if (!info->optimal() || !info->has(kCapTerrain) || info->has(kCapAnyAngle) || info->has(kCapJumps)) continue;
         if (!isAdmissible(h, w.grid.connectivity()) || !info->supports(w.grid.connectivity())) continue;
         SearchOptions o;
         o.heuristic = h;
+        o.maxExpansions = 400'000;  // as above: a planner that gives up (IDA*'s work bound) claims nothing
         auto p = info->make();
         p->reset({&w.grid, w.start, w.goal, o});
         p->run();
+        ++tried;
+        if (p->status() == Status::WorkBound) continue;
+        ++checked;
         checkPlan(*p, w.grid, w.start, w.goal);
       }
+      INFO(info->id << " heuristic " << int(h));
+      REQUIRE(checked * 10 >= tried * 9);
+    }
 }
 
 TEST_CASE("weighted A* on terrain stays within its bound") {

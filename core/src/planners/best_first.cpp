@@ -19,6 +19,8 @@ PlannerInfo describeBestFirst() {
   info.id = "best-first";
   info.name = "Greedy Best-First";
   info.optimality = Optimality::None;
+  // On terrain the order is still by h alone (scaled by the smallest cost: the same order).
+  info.capabilities = kCapCostBlind;
   info.summary = "smallest h first; fast, paths not shortest";
   info.pseudo = bestFirstPseudo("GreedyBestFirst", "h", "if s' not seen yet: g(s') <- g(s) + c(s,s')");
   info.make = [] { return std::make_unique<search::BestFirstPlanner<GreedyPolicy>>("best-first"); };

@@ -1,6 +1,7 @@
 // Breadth-First Search: cells leave the open list in the order they were
 // first generated; costs are ignored, so paths are shortest only in moves
-// (optimal on 4-connected unit-cost grids). g still shows the path cost.
+// (optimal on 4-connected unit-cost grids). g still shows the path cost, on
+// weighted terrain the terrain's.
 #include "engine/best_first_search.h"
 #include "replan/registry.h"
 
@@ -21,6 +22,7 @@ PlannerInfo describeBfs() {
   info.name = "Breadth-First Search";
   // Fewest moves: shortest only on 4-connected unit grids, so not "optimal".
   info.optimality = Optimality::None;
+  info.capabilities = kCapCostBlind;  // on terrain still the fewest moves, priced by the terrain
   info.summary = "first in, first out; fewest moves, shortest only on 4-connected grids";
   PseudoCodeBuilder b("Breadth-First Search");
   b.line("procedure BFS(start, goal)")

@@ -2,7 +2,8 @@
 // towards the start, expanding the side with the smaller open list. mu is the
 // best gF + gB over the cells both searches reached; the search stops when
 // either open list's smallest f reaches mu (Pohl 1971; the rule and its proof
-// are in bidirectional.h). Optimal with admissible heuristics.
+// are in bidirectional.h). Optimal with admissible heuristics, on weighted
+// terrain too (edge costs from the cells, h scaled by the smallest cost).
 #include "bidirectional.h"
 #include "replan/registry.h"
 
@@ -14,7 +15,7 @@ PlannerInfo describeBidirAStar() {
   info.id = "bidir-astar";
   info.name = "Bidirectional A*";
   info.optimality = Optimality::Optimal;
-  info.capabilities = kCapBidirectional;
+  info.capabilities = kCapBidirectional | kCapTerrain;
   info.summary = "A* from both ends, smaller open list first, until a side's smallest f reaches the best meeting cost";
   PseudoCodeBuilder b("Bidirectional A*");
   b.line("procedure BidirectionalAStar(start, goal)")

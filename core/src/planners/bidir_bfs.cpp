@@ -1,7 +1,8 @@
 // Bidirectional BFS: a FIFO frontier from the start and one from the goal,
 // the smaller one expanded first, until no path with fewer moves than the
 // best meeting cell's can remain (bidirectional.h has the rule and its proof).
-// Fewest moves, so shortest only on 4-connected unit grids, like BFS.
+// Fewest moves, so shortest only on 4-connected unit grids, like BFS; on
+// weighted terrain still the fewest moves, g and the path priced by the terrain.
 #include "bidirectional.h"
 #include "replan/registry.h"
 
@@ -13,7 +14,7 @@ PlannerInfo describeBidirBfs() {
   info.id = "bidir-bfs";
   info.name = "Bidirectional BFS";
   info.optimality = Optimality::None;  // fewest moves: shortest only on 4-connected grids
-  info.capabilities = kCapBidirectional;
+  info.capabilities = kCapBidirectional | kCapCostBlind;  // fewest moves on terrain too
   info.summary = "BFS from both ends, smaller frontier first, until the frontiers meet; fewest moves";
   PseudoCodeBuilder b("Bidirectional BFS");
   b.line("procedure BidirectionalBFS(start, goal)")

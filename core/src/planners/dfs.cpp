@@ -2,7 +2,8 @@
 // expanded next and the search dives down one branch until it hits a dead
 // end. A cell is generated once, by the first cell that reaches it, and keeps
 // that parent: the path is the branch the dive happened to take, valid but
-// often far longer than the shortest. g still shows the path cost.
+// often far longer than the shortest. g still shows the path cost (on
+// weighted terrain the terrain's).
 #include "engine/best_first_search.h"
 #include "replan/registry.h"
 
@@ -22,6 +23,7 @@ PlannerInfo describeDfs() {
   info.id = "dfs";
   info.name = "Depth-First Search";
   info.optimality = Optimality::None;
+  info.capabilities = kCapCostBlind;
   info.summary = "last in, first out; dives down one branch, paths valid but often far from shortest";
   PseudoCodeBuilder b("Depth-First Search");
   b.line("procedure DFS(start, goal)")

@@ -30,6 +30,18 @@
 // with many distinct f values (8-connected) the iterations add up: that is
 // what SearchOptions::maxExpansions bounds (Status::WorkBound).
 //
+// Weighted terrain (Grid::unitCosts() false) is a second instantiation of
+// the loop (W = true): edge costs from the padded copy of the cell costs, h
+// scaled by the smallest cost, so the first goal found is still optimal. The
+// canonical moves rely on every move of a kind costing the same, so on
+// terrain every legal move is tried instead, and transpositions are cut by a
+// per-cell g of the iteration: a cell reached again without a smaller g than
+// an earlier expansion in this iteration is not searched again. That keeps
+// optimality (costs are positive: a visit of a cell on an optimal path with
+// its optimal g either happens or is dominated by one that did, and that one
+// goes on along the optimal path; an ancestor on the stack never has that
+// cell's optimal g) at 8 bytes per cell, allocated only for terrain.
+//
 // Costs are the engine's exact integers (fixed_cost.h), so thresholds compare
 // exactly. Children are tried by smaller f, then smaller h, then (4-connected)
 // vertical first, then SearchOptions::order; SearchOptions::tieBreak has no
@@ -104,8 +116,10 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
       prepareGrid(g);
       return;
     }
+    if (g.unitCosts() == grid_.weighted) grid_.buildWeights(g);  // terrain appeared or went
     for (Cell c : cells)
-      if (c >= 0 && c < grid_.width * grid_.height) grid_.free[static_cast<size_t>(toPadded(c))] = g.blocked(c) ? 0 : 1;
+      if (c >= 0 && c < grid_.width * grid_.height) grid_.update(g, c);
+    if (grid_.weighted) grid_.minCost = g.minCost();
   }
 
  protected:
@@ -149,14 +163,30 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
     std::array<uint8_t, 8> children{};  // directions within the threshold, in the order to try
   };
 
+  // Calls f.operator()<H, W>() with the heuristic and whether the grid has
+  // terrain costs as constants.
   template <class F>
   void withHeuristic(F&& f) {
-    search::withHeuristicConstant(heuristic_, f);
+    search::withHeuristicConstant(heuristic_, [&]<Heuristic H>() {
+      if (grid_.weighted) f.template operator()<H, true>();
+      else f.template operator()<H, false>();
+    });
+  }
+
+  template <bool W>
+  FixedCost moveCost(int32_t p, unsigned d) const {
+    if constexpr (W) return grid_.terrainMoveCost(p, d);
+    else return cost_[d];
+  }
+
+  // Terrain: p was expanded in this iteration with a g no larger than g.
+  bool dominated(int32_t p, FixedCost g) const {
+    return closedStamp_[static_cast<size_t>(p)] == iterationTag_ && bestG_[static_cast<size_t>(p)] <= g;
   }
 
   // One expansion: the start (a new iteration) or the next child of the top
   // frame. Afterwards the top frame has a child left, or the iteration ended.
-  template <Heuristic H>
+  template <Heuristic H, bool W>
   void expandOne() {
     if (!regionChecked_) {
       regionChecked_ = true;
@@ -175,16 +205,17 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
       Frame& top = stack_.back();
       inDir = top.children[top.next++];
       p = top.cell + grid_.offset[inDir];
-      g = top.g + cost_[inDir];
+      g = top.g + moveCost<W>(top.cell, inDir);
     }
     Frame& f = pushFrame(p, g, inDir);
     closedStamp_[static_cast<size_t>(p)] = iterationTag_;
+    if constexpr (W) bestG_[static_cast<size_t>(p)] = g;  // not dominated: the smallest g so far
     ++stats_.expanded;
     ++searchExpanded_;
     if (recordEvents_) emit(EventType::Expanded, toUser(p), gValue(g), hValue(hOf(p)));
-    if (generateChildren<H>(f)) return finish();
+    if (generateChildren<H, W>(f)) return finish();
 
-    while (!stack_.empty() && stack_.back().next == stack_.back().count) popFrame();
+    unwind<W>();
     if (stack_.empty() && nextThreshold_ == kFixedInf) return fail();  // nothing was cut off
     if (maxExpansions_ > 0 && searchExpanded_ >= maxExpansions_) {
       status_ = Status::WorkBound;
@@ -194,12 +225,28 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
     if (stack_.empty()) beginIteration();
   }
 
-  // Lists f's canonical moves within the threshold, best f first; true if one
-  // of them reaches the goal (the search is then over).
-  template <Heuristic H>
+  // Pops the frames with no child left; on terrain also skips the children
+  // that an expansion since they were listed has dominated.
+  template <bool W>
+  void unwind() {
+    for (;;) {
+      while (!stack_.empty() && stack_.back().next == stack_.back().count) popFrame();
+      if constexpr (!W) return;
+      if (stack_.empty()) return;
+      Frame& top = stack_.back();
+      const unsigned d = top.children[top.next];
+      if (!dominated(top.cell + grid_.offset[d], top.g + grid_.terrainMoveCost(top.cell, d))) return;
+      ++top.next;
+    }
+  }
+
+  // Lists f's canonical moves (terrain: its legal moves) within the
+  // threshold, best f first; true if one of them reaches the goal (the search
+  // is then over).
+  template <Heuristic H, bool W>
   bool generateChildren(Frame& f) {
     const int32_t p = f.cell;
-    const unsigned moves = canonicalMoves(p, f.inDir);
+    const unsigned moves = W ? legalMoves(p) : canonicalMoves(p, f.inDir);
     const int y = p / grid_.stride, x = p - y * grid_.stride;
     std::array<FixedCost, 8> fs{}, hs{};
     std::array<bool, 8> lates{};
@@ -209,8 +256,13 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
       if (!((moves >> d) & 1u)) continue;
       const int32_t q = p + grid_.offset[d];
       if (depth_[static_cast<size_t>(q)]) continue;  // on the path already: a cycle
-      const FixedCost g = f.g + cost_[d];
-      const FixedCost h = search::fixedHeuristic<H>(x + kDirDx[d] - goalX_, y + kDirDy[d] - goalY_);
+      const FixedCost g = f.g + moveCost<W>(p, d);
+      if constexpr (W) {
+        if (dominated(q, g)) continue;
+      }
+      FixedCost h;
+      if constexpr (W) h = search::terrainHeuristic<H>(x + kDirDx[d] - goalX_, y + kDirDy[d] - goalY_) * grid_.minCost;
+      else h = search::fixedHeuristic<H>(x + kDirDx[d] - goalX_, y + kDirDy[d] - goalY_);
       const FixedCost fq = g + h;
       if (fq > threshold_) {
         nextThreshold_ = std::min(nextThreshold_, fq);
@@ -364,12 +416,13 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
 
   FixedCost hOf(int32_t p) const {
     const int y = p / grid_.stride;
+    if (grid_.weighted) return search::terrainHeuristic(heuristic_, p - y * grid_.stride - goalX_, y - goalY_) * grid_.minCost;
     return search::fixedHeuristic(heuristic_, p - y * grid_.stride - goalX_, y - goalY_);
   }
   double hValue(FixedCost h) const {
-    return heuristic_ == Heuristic::Euclidean ? search::approxValue(h) : search::movesValue(h);
+    return heuristic_ == Heuristic::Euclidean ? search::approxValue(h) : gValue(h);
   }
-  double gValue(FixedCost g) const { return search::movesValue(g); }
+  double gValue(FixedCost g) const { return grid_.weighted ? search::terrainValue(g) : search::movesValue(g); }
   double fValue(FixedCost f) const { return hValue(f); }  // exact unless h is euclidean
 
   bool valid(Cell c) const { return problem_.grid != nullptr && c >= 0 && c < grid_.width * grid_.height && !depth_.empty(); }
@@ -404,6 +457,7 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
     }
     heuristic_ = o.heuristicFor(grid);
     maxExpansions_ = o.maxExpansions;
+    if (grid_.weighted && bestG_.size() != grid_.cells()) bestG_.resize(grid_.cells());  // read only where stamped
   }
 
   // grid copy and move tables
@@ -417,6 +471,7 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
   std::vector<uint32_t> depth_;        // 1 + position on the stack, 0 = not on it
   std::vector<uint32_t> closedStamp_;  // == iterationTag_: expanded in this iteration
   std::vector<uint32_t> region_;       // high bits == regionTag_: in the start's region; low 3: back-pointer
+  std::vector<FixedCost> bestG_;       // terrain: the smallest g this iteration expanded a cell with (where closedStamp_ matches)
   uint32_t iterationTag_ = 0, regionTag_ = 0;
 
   // search state
@@ -437,6 +492,7 @@ PlannerInfo describeIdaStar() {
   info.id = "ida-star";
   info.name = "IDA*";
   info.optimality = Optimality::Optimal;
+  info.capabilities = kCapTerrain;
   info.summary =
       "depth-first iterations under a rising f threshold; memory linear in the path, but transpositions make it "
       "exponential on open maps, hence its work bound";

@@ -84,7 +84,7 @@ PlannerInfo describeLrta() {
   info.name = "LRTA*";
   info.kind = PlannerKind::Dynamic;
   info.optimality = Optimality::None;
-  info.capabilities = kCapLearnsH;
+  info.capabilities = kCapLearnsH | kCapTerrain;
   info.summary = "lookahead A*, then a Dijkstra backup of h over the expanded cells";
   info.params = {lookaheadParam()};
   PseudoCodeBuilder b("LRTA*");

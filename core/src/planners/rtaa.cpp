@@ -31,7 +31,7 @@ PlannerInfo describeRtaa() {
   info.name = "RTAA*";
   info.kind = PlannerKind::Dynamic;
   info.optimality = Optimality::None;
-  info.capabilities = kCapLearnsH;
+  info.capabilities = kCapLearnsH | kCapTerrain;
   info.summary = "lookahead A*, then every expanded cell learns h = f(best) - g";
   info.params = {lookaheadParam()};
   PseudoCodeBuilder b("RTAA*");
