@@ -321,6 +321,9 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
 
   Cell toUser(int32_t p) const { return (p / grid_.stride - 1) * grid_.width + (p % grid_.stride - 1); }
 
+  // Drops every learned h (MPGAA* when the heuristic's scale fell under it).
+  void forgetLearnedH() { forgetLearned(); }
+
  public:
   // --- for policies (padded cell indices) ----------------------------------
   // The padded copy of the grid: 1 = free, with a blocked border.
@@ -333,6 +336,12 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
   // True when the grid has terrain costs (edgeCost, not moveCost, then).
   bool weightedTerrain() const { return grid_.weighted; }
   FixedCost edgeCost(int32_t p, unsigned d) const { return grid_.weighted ? grid_.terrainMoveCost(p, d) : cost_[d]; }
+  // The cost of cell p in the copy: its terrain cost, or 1 free / 0 blocked
+  // on a unit-cost grid; and the smallest one, which scales h.
+  int cellCost(int32_t p) const {
+    return grid_.weighted ? grid_.weight[static_cast<size_t>(p)] : grid_.free[static_cast<size_t>(p)];
+  }
+  int minCellCost() const { return grid_.minCost; }
   bool eightConnected() const { return grid_.eight; }
   // Directions in SearchOptions::order (the first dirCount() of them).
   unsigned dirAt(unsigned i) const { return order_[i]; }

@@ -25,6 +25,12 @@
 // parent); if an earlier episode's path is cheaper, that one stays, so
 // solutions never get worse within a run.
 //
+// Weighted terrain (Grid::unitCosts() false) is a second instantiation of
+// the episode loop (W = true), as in the best-first engine: edge costs from
+// the padded copy of the cell costs, h scaled by the smallest cost, so h stays
+// consistent and every episode's bound (and INCONS's reuse of g) holds as on
+// unit grids. A cost change, like a wall, makes the next replan() a fresh run.
+//
 // The per-cell view shows g, the uninflated h, kOpen, kClosed (this episode),
 // kInconsistent (in INCONS) and kOnPath.
 #include <algorithm>
@@ -106,7 +112,7 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
     v.h = hValue(hOf(p));
     if (touched(p)) {
       const Node& n = nodes_[static_cast<size_t>(p)];
-      v.g = search::movesValue(n.g);
+      v.g = gValue(n.g);
       v.flags = static_cast<uint8_t>(n.meta & kFlagBits);
     }
     return v;
@@ -136,12 +142,18 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
       changed_ = true;
       return;
     }
+    if (g.unitCosts() == grid_.weighted) {  // terrain appeared or went
+      grid_.buildWeights(g);
+      changed_ = true;
+    }
     for (Cell c : cells) {
       if (!grid_.inside(c)) continue;
-      const uint8_t was = grid_.free[static_cast<size_t>(grid_.toPadded(c))];
+      const size_t p = static_cast<size_t>(grid_.toPadded(c));
+      const uint8_t was = grid_.free[p], wasCost = grid_.weighted ? grid_.weight[p] : 0;
       grid_.update(g, c);
-      changed_ = changed_ || grid_.free[static_cast<size_t>(grid_.toPadded(c))] != was;
+      changed_ = changed_ || grid_.free[p] != was || (grid_.weighted && grid_.weight[p] != wasCost);
     }
+    if (grid_.weighted) grid_.minCost = g.minCost();
   }
 
   // The next episode: with nothing changed since a solution, the next epsilon
@@ -194,9 +206,14 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
   }
 
  private:
+  // Calls f.operator()<H, W>() with the heuristic and whether the grid has
+  // terrain costs as constants.
   template <class F>
   void withHeuristic(F&& f) {
-    search::withHeuristicConstant(heuristic_, f);
+    search::withHeuristicConstant(heuristic_, [&]<Heuristic H>() {
+      if (grid_.weighted) f.template operator()<H, true>();
+      else f.template operator()<H, false>();
+    });
   }
 
   double nextEpsilon() const {
@@ -238,8 +255,9 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
     checkDone();
   }
 
-  // One expansion of ImprovePath: the smallest f leaves OPEN for CLOSED.
-  template <Heuristic H>
+  // One expansion of ImprovePath: the smallest f leaves OPEN for CLOSED. W:
+  // the grid has terrain costs.
+  template <Heuristic H, bool W>
   void expandOne() {
     Node* const nodes = nodes_.data();
     const int32_t p = heap_.top().cell;
@@ -248,7 +266,7 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
     n.meta = (n.meta & ~uint32_t{kOpen}) | kClosed;
     closed_.push_back(p);
     ++stats_.expanded;
-    if (recordEvents_) emit(EventType::Expanded, grid_.toUser(p), search::movesValue(n.g), hValue(hOf(p)));
+    if (recordEvents_) emit(EventType::Expanded, grid_.toUser(p), gValue(n.g), hValue(hOf(p)));
 
     const int y = grid_.rowOf(p), x = p - y * grid_.stride;
     const unsigned legal = legalMoves(p);
@@ -259,7 +277,9 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
       const int32_t q = p + grid_.offset[d];
       Node& m = nodes[q];
       const bool fresh = (m.meta & ~0xFFu) != runTag_;
-      const FixedCost ng = g0 + cost_[d];
+      FixedCost ng;
+      if constexpr (W) ng = g0 + grid_.terrainMoveCost(p, d);
+      else ng = g0 + cost_[d];
       if (!fresh && ng >= m.g) continue;
       m.g = ng;
       const uint32_t was = fresh ? runTag_ : m.meta;
@@ -270,7 +290,9 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
         continue;
       }
       m.meta = meta | kOpen;
-      const FixedCost h = search::fixedHeuristic<H>(x + kDirDx[d] - goalX_, y + kDirDy[d] - goalY_);
+      FixedCost h;
+      if constexpr (W) h = search::terrainHeuristic<H>(x + kDirDx[d] - goalX_, y + kDirDy[d] - goalY_) * grid_.minCost;
+      else h = search::fixedHeuristic<H>(x + kDirDx[d] - goalX_, y + kDirDy[d] - goalY_);
       if (was & kOpen) heap_.update(entryFor(q, ng, h), nodes);
       else heap_.push(entryFor(q, ng, h), nodes);
       generated(q, ng, h);
@@ -280,7 +302,7 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
 
   void generated(int32_t p, FixedCost g, FixedCost h) {
     ++stats_.generated;
-    if (recordEvents_) emit(EventType::Generated, grid_.toUser(p), search::movesValue(g), hValue(h));
+    if (recordEvents_) emit(EventType::Generated, grid_.toUser(p), gValue(g), hValue(h));
   }
 
   // f = g + floor(epsilon * h); ties as the engines break them.
@@ -310,7 +332,8 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
     for (int32_t p = goalP_;; p = parentOf(p)) {
       chain.push_back(grid_.toUser(p));
       if (p == startP_) break;
-      cost += cost_[(nodes_[static_cast<size_t>(p)].meta & kDirMask) >> kDirShift];
+      const unsigned d = (nodes_[static_cast<size_t>(p)].meta & kDirMask) >> kDirShift;
+      cost += grid_.weighted ? grid_.terrainMoveCost(parentOf(p), d) : cost_[d];
     }
     std::reverse(chain.begin(), chain.end());
     const bool improved = !haveBest_ || cost < bestCost_ || epsilon_ < bestEpsilon_;
@@ -324,8 +347,8 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
     for (Cell c : path_) nodes_[static_cast<size_t>(grid_.toPadded(c))].meta |= kOnPath;
     status_ = Status::Found;
     const Cell goal = grid_.toUser(goalP_);
-    if (improved) emit(EventType::SolutionImproved, goal, search::movesValue(bestCost_), epsilon_);
-    emit(EventType::PathFound, goal, search::movesValue(bestCost_), 0.0);
+    if (improved) emit(EventType::SolutionImproved, goal, gValue(bestCost_), epsilon_);
+    emit(EventType::PathFound, goal, gValue(bestCost_), 0.0);
   }
 
   int32_t parentOf(int32_t p) const {
@@ -347,11 +370,11 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
 
   FixedCost hOf(int32_t p) const {
     const int y = grid_.rowOf(p);
+    if (grid_.weighted) return search::terrainHeuristic(heuristic_, p - y * grid_.stride - goalX_, y - goalY_) * grid_.minCost;
     return search::fixedHeuristic(heuristic_, p - y * grid_.stride - goalX_, y - goalY_);
   }
-  double hValue(FixedCost h) const {
-    return heuristic_ == Heuristic::Euclidean ? search::approxValue(h) : search::movesValue(h);
-  }
+  double hValue(FixedCost h) const { return heuristic_ == Heuristic::Euclidean ? search::approxValue(h) : gValue(h); }
+  double gValue(FixedCost g) const { return grid_.weighted ? search::terrainValue(g) : search::movesValue(g); }
 
   void prepareGrid(const Grid& g) {
     if (grid_.build(g) || nodes_.size() != grid_.cells()) {
@@ -422,7 +445,7 @@ PlannerInfo describeAraStar() {
   info.name = "ARA*";
   info.optimality = Optimality::Bounded;
   info.optimalityBound = "epsilon";
-  info.capabilities = kCapAnytime;
+  info.capabilities = kCapAnytime | kCapTerrain;
   info.summary =
       "anytime: weighted A* searches with epsilon lowered each time down to 1, reusing g values; every solution "
       "costs at most epsilon x the shortest";

@@ -15,6 +15,15 @@
 //   giving cells whose new support still has a pointer a pointer to it.
 // Cells that become blocked cut the pointers through them.
 //
+// Weighted terrain (Grid::unitCosts() false): the engine's weighted loop, h
+// scaled by the smallest cost, links checked with the terrain's edge costs. A
+// cell that got dearer cuts the pointers whose moves it prices, like a wall
+// (the h equality would fail there anyway: costs only rose); a cheaper one
+// counts as freed for ReestablishConsistency. When the smallest cost falls, or
+// the terrain goes back to unit costs (a hair cheaper on diagonals), the
+// heuristic itself fell everywhere, which the paper's repair does not cover
+// (it keeps H fixed): learned h and stored paths are then dropped.
+//
 // The Navigator treats it as non-incremental (incremental() false), like
 // Forward A*: it replans when the plan breaks or a cell becomes free. The
 // paper's loop searches again after every observed change (the Navigator's
@@ -108,18 +117,30 @@ class MpgaaPlanner final : public search::BestFirstPlanner<MpgaaPolicy> {
   }
 
   void cellsChanged(std::span<const Cell> cells) override {
+    // The costs before the change, from the engine's copy.
+    const bool wasWeighted = weightedTerrain();
+    const int wasMinCost = minCellCost();
+    oldCost_.clear();
+    for (Cell c : cells) oldCost_.push_back(c >= 0 && c < width() * height() ? cellCost(padded(c % width(), c / width())) : 0);
     BestFirstPlanner::cellsChanged(cells);
     if (!layoutValid()) {
       forget_ = true;  // the grid changed size: the engine forgot h, the pointers go at the next search
       return;
     }
+    if (wasWeighted && (!weightedTerrain() || minCellCost() < wasMinCost)) {
+      forgetLearnedH();  // the heuristic fell under the learned values (see the file comment)
+      forget_ = true;
+      return;
+    }
     forgetAnswers();
     freed_.clear();
-    for (Cell c : cells) {
+    for (size_t i = 0; i < cells.size(); ++i) {
+      const Cell c = cells[i];
       if (c < 0 || c >= width() * height()) continue;
       const int32_t p = padded(c % width(), c / width());
-      if (freeCells()[p]) freed_.push_back(p);
-      else cutPointersAt(p);
+      if (!freeCells()[p]) cutPointersAt(p);
+      else if (!weightedTerrain() || oldCost_[i] == 0 || cellCost(p) <= oldCost_[i]) freed_.push_back(p);
+      else cutPointersThrough(p);
     }
     if (!freed_.empty()) reestablishConsistency();
   }
@@ -220,7 +241,7 @@ class MpgaaPlanner final : public search::BestFirstPlanner<MpgaaPolicy> {
       const unsigned d = c & kDirMask;
       if (!(c & kHasNext) || !((legalMoves(u) >> d) & 1u)) break;
       const int32_t v = u + offset(d);
-      if (runtimeH(u) != moveCost(d) + runtimeH(v)) break;  // h strictly falls along links: no cycles
+      if (runtimeH(u) != edgeCost(u, d) + runtimeH(v)) break;  // h strictly falls along links: no cycles
       u = v;
     }
     const uint8_t answer = ok ? kKnown | kReachable : kKnown;
@@ -238,10 +259,24 @@ class MpgaaPlanner final : public search::BestFirstPlanner<MpgaaPolicy> {
     }
   }
 
+  // A cell got dearer: its pointer goes, and so does every neighbour's whose
+  // move it prices (into it, or a diagonal past it).
+  void cutPointersThrough(int32_t b) {
+    clearNext(b);
+    for (unsigned k = 0; k < 8; ++k) {
+      const int32_t q = b + offset(k);
+      if (!hasNext(q)) continue;  // border cells never have one
+      const unsigned d = nextDir(q);
+      bool prices = q + offset(d) == b;
+      if (d >= 4) prices = prices || q + kDirDx[d] == b || q + kDirDy[d] * stride() == b;
+      if (prices) clearNext(q);
+    }
+  }
+
   // InsertState(s, s', Q) with s' = s + offset(d).
   void insertState(int32_t s, unsigned d) {
     const int32_t t = s + offset(d);
-    const FixedCost h = moveCost(d) + runtimeH(t);
+    const FixedCost h = edgeCost(s, d) + runtimeH(t);
     if (runtimeH(s) <= h) return;
     setLearnedH(s, h);
     ++stats_.heuristicUpdates;
@@ -296,6 +331,7 @@ class MpgaaPlanner final : public search::BestFirstPlanner<MpgaaPolicy> {
   std::vector<int32_t> current_;         // cells with kCurrent
   std::vector<Cell> tail_;               // the current path after the cell the search stopped at
   std::vector<int32_t> freed_;
+  std::vector<int> oldCost_;  // cellsChanged: each cell's cost before the change
   std::vector<std::pair<FixedCost, int32_t>> queue_;  // min-heap on h
   int32_t joinedAt_ = -1;  // the stored path's cell where the last search stopped, if not the goal
   int layoutW_ = -1, layoutH_ = -1;
@@ -324,7 +360,7 @@ PlannerInfo describeMpgaaStar() {
   info.name = "MPGAA*";
   info.kind = PlannerKind::Dynamic;
   info.optimality = Optimality::Optimal;
-  info.capabilities = kCapLearnsH;
+  info.capabilities = kCapLearnsH | kCapTerrain;
   info.summary = "A* that learns h and stops where an earlier path still leads to the goal";
   PseudoCodeBuilder b("MPGAA*");
   b.line("procedure MPGAA*(s_agent, goal)")
