@@ -125,7 +125,7 @@ TEST_CASE("ara-star: the descriptor is a static anytime planner bounded by epsil
   CHECK(info->kind == PlannerKind::Static);
   CHECK(info->optimality == Optimality::Bounded);
   CHECK(info->optimalityBound == "epsilon");
-  CHECK(info->capabilities == kCapAnytime);
+  CHECK(info->capabilities == (kCapAnytime | kCapTerrain));
   REQUIRE(info->params.size() == 2);
   CHECK(info->params[0].id == "epsilon");
   CHECK(info->params[0].defaultValue == 2.5);
