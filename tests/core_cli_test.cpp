@@ -104,7 +104,7 @@ TEST_CASE("cli: planners --long adds name, kind and parameters") {
   for (size_t i = 0; i < replan::plannerRegistry().size(); ++i)
     CHECK_THAT(rows[i + 1], Catch::StartsWith(replan::plannerRegistry()[i].id + "\t"));
   CHECK_THAT(row("astar"), Catch::StartsWith("astar\tA*\tstatic\tyes\tterrain\t-\t"));
-  CHECK_THAT(row("rtaa"), Catch::StartsWith("rtaa\tRTAA*\tdynamic\tno\tlearns-h\tlookahead=0"));
+  CHECK_THAT(row("rtaa"), Catch::StartsWith("rtaa\tRTAA*\tdynamic\tno\tlearns-h,terrain\tlookahead=0"));
   CHECK_THAT(row("dstar-lite"), Catch::StartsWith("dstar-lite\tD* Lite\tdynamic\tyes\tincremental,rhs,terrain\t-\t"));
 }
 
