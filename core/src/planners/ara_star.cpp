@@ -302,7 +302,11 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
 
   void generated(int32_t p, FixedCost g, FixedCost h) {
     ++stats_.generated;
-    if (recordEvents_) emit(EventType::Generated, grid_.toUser(p), gValue(g), hValue(h));
+    if (recordEvents_) reportGenerated(p, g, h);
+  }
+  // Out of line: inlined, it made the unit-cost loop ~2% slower.
+  [[gnu::noinline]] void reportGenerated(int32_t p, FixedCost g, FixedCost h) {
+    emit(EventType::Generated, grid_.toUser(p), gValue(g), hValue(h));
   }
 
   // f = g + floor(epsilon * h); ties as the engines break them.
@@ -369,9 +373,14 @@ class AraStarPlanner final : public search::SteppedPlanner<AraStarPlanner> {
   bool valid(Cell c) const { return problem_.grid != nullptr && grid_.inside(c) && !nodes_.empty(); }
 
   FixedCost hOf(int32_t p) const {
+    if (grid_.weighted) [[unlikely]] return terrainH(p);
     const int y = grid_.rowOf(p);
-    if (grid_.weighted) return search::terrainHeuristic(heuristic_, p - y * grid_.stride - goalX_, y - goalY_) * grid_.minCost;
     return search::fixedHeuristic(heuristic_, p - y * grid_.stride - goalX_, y - goalY_);
+  }
+  // Out of line, so hOf inlines into the unit-cost loop as it did before terrain.
+  [[gnu::noinline]] FixedCost terrainH(int32_t p) const {
+    const int y = grid_.rowOf(p);
+    return search::terrainHeuristic(heuristic_, p - y * grid_.stride - goalX_, y - goalY_) * grid_.minCost;
   }
   double hValue(FixedCost h) const { return heuristic_ == Heuristic::Euclidean ? search::approxValue(h) : gValue(h); }
   double gValue(FixedCost g) const { return grid_.weighted ? search::terrainValue(g) : search::movesValue(g); }

@@ -120,6 +120,7 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
     for (Cell c : cells)
       if (c >= 0 && c < grid_.width * grid_.height) grid_.update(g, c);
     if (grid_.weighted) grid_.minCost = g.minCost();
+    sizeBestG();  // a step() may follow without a new search
   }
 
  protected:
@@ -457,7 +458,12 @@ class IdaStarPlanner final : public search::SteppedPlanner<IdaStarPlanner> {
     }
     heuristic_ = o.heuristicFor(grid);
     maxExpansions_ = o.maxExpansions;
-    if (grid_.weighted && bestG_.size() != grid_.cells()) bestG_.resize(grid_.cells());  // read only where stamped
+    sizeBestG();
+  }
+
+  // bestG_ is read only where closedStamp_ matches; new entries say "not expanded yet".
+  void sizeBestG() {
+    if (grid_.weighted && bestG_.size() != grid_.cells()) bestG_.resize(grid_.cells(), kFixedInf);
   }
 
   // grid copy and move tables
@@ -511,6 +517,7 @@ PlannerInfo describeIdaStar() {
       .line("  expand s; CLOSED <- CLOSED + {s}", {K::Expanded})
       .line("  if expansions = max-expansions: give up", {K::WorkBoundReached})
       .line("  for each canonical neighbour s' of s not on path, smallest f first")
+      .line("    // terrain: every legal neighbour, but none expanded this iteration with a g no larger")
       .line("    f <- g + c(s,s') + h(s')")
       .line("    if f > t: t' <- min(t', f); skip s'")
       .line("    push s' onto path", {K::Generated})

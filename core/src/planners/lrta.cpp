@@ -3,7 +3,9 @@
 // cells get the values of a Dijkstra run backwards from the open list,
 // h(s) = min over neighbours s' of c(s,s') + h(s'), the fixpoint the paper's
 // pseudo-code reaches by repeated sweeps. The values never fall below the old
-// ones when h is consistent; raiseH() keeps the maximum anyway.
+// ones when h is consistent; raiseH() keeps the maximum anyway. On weighted
+// terrain c(s,s') is the terrain's edge cost (forEachMove) and h is scaled by
+// the smallest cost, so the values stay admissible while costs only rise.
 #include <algorithm>
 #include <functional>
 #include <utility>

@@ -1,7 +1,9 @@
 // RTAA* (Koenig & Likhachev, "Real-Time Adaptive A*", AAMAS 2006): after each
 // lookahead search every expanded cell s learns h(s) = f(best) - g(s), where
 // best is the goal or the frontier cell the path leads to. With a consistent
-// heuristic this never lowers h and keeps it consistent.
+// heuristic this never lowers h and keeps it consistent. On weighted terrain
+// the engine's weighted loop gives g and f the terrain's costs (h scaled by the
+// smallest cost), so the learned values stay admissible while costs only rise.
 #include "engine/best_first_search.h"
 #include "replan/registry.h"
 #include "engine/learning_policy.h"
