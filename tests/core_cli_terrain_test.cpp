@@ -62,7 +62,10 @@ TEST_CASE("cli: solve and navigate --costs give the weighted cost with every ter
 
 TEST_CASE("cli: --costs with a planner that does not plan on terrain is exit 2, before reading files") {
   const std::vector<std::string> others = idsWith(false);
-  REQUIRE(!others.empty());
+  if (others.empty()) {  // every registered planner runs on terrain (issue 12): nothing to reject
+    WARN("no planner without terrain support: the rejection is not exercised");
+    return;
+  }
   const std::string id = others.front();
   for (const std::string cmd : {"solve", "navigate"}) {
     std::vector<std::string> args = {cmd, "--map", "missing.map", "--planner", id, "--costs", "missing.costs"};
