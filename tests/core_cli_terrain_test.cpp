@@ -60,25 +60,6 @@ TEST_CASE("cli: solve and navigate --costs give the weighted cost with every ter
   }
 }
 
-TEST_CASE("cli: --costs with a planner that does not plan on terrain is exit 2, before reading files") {
-  const std::vector<std::string> others = idsWith(false);
-  if (others.empty()) {  // every registered planner runs on terrain (issue 12): nothing to reject
-    WARN("no planner without terrain support: the rejection is not exercised");
-    return;
-  }
-  const std::string id = others.front();
-  for (const std::string cmd : {"solve", "navigate"}) {
-    std::vector<std::string> args = {cmd, "--map", "missing.map", "--planner", id, "--costs", "missing.costs"};
-    if (cmd == "solve") args.insert(args.end(), {"--scen", "missing.scen"});
-    else args.insert(args.end(), {"--start", "0,1", "--goal", "4,1"});
-    const Run r = cli(args);
-    CHECK(r.code == 2);
-    CHECK(r.out.empty());
-    CHECK_THAT(r.err, Catch::Contains("--costs: " + id + " does not plan on weighted terrain (planners that do: " +
-                                      idsWith(true).front()));
-  }
-}
-
 TEST_CASE("cli: a bad costs file or a letter without a cost is exit 2 with file:line") {
   const std::string map = write("c.map", kMap), scen = write("c.scen", kScen);
   const std::string id = idsWith(true).front();

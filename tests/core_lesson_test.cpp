@@ -135,18 +135,9 @@ TEST_CASE("lesson: map and costs paths resolve against the lesson's folder") {
     CHECK(e.line() == 1);
     CHECK(std::string(e.what()).find("none.map: No such file or directory") != std::string::npos);
   }
-  // An inline map with a costs file; a planner that ignores terrain is refused.
+  // An inline map with a costs file.
   const std::string terrain = "costs = \"maps/room.costs\"\nmap_ascii = '''\n.S.\n'''\nstart = [0, 0]\ngoal = [2, 0]\n";
   CHECK(parse(terrain + kPane, dir.path.string()).world.cost(Point{1, 0}) == 4);
-  bool refused = false;
-  for (const PlannerInfo& p : plannerRegistry())
-    if (!p.runsOnTerrain() && p.supports(Connectivity::Eight)) {
-      CHECK(errorOf(terrain + "[[pane]]\nplanner = \"" + p.id + "\"\n", dir.path.string())
-                .find("t.lesson:8: " + p.id + " does not plan on weighted terrain") == 0);
-      refused = true;
-      break;
-    }
-  if (!refused) WARN("every planner runs on terrain (issue 12): no refusal to check");
 }
 
 TEST_CASE("lesson: every bad input is a file:line message") {

@@ -156,3 +156,14 @@ TEST_CASE("no source in app/ or render/ names a planner id") {
     }
   REQUIRE(files > 20);
 }
+
+// Issue 12: every planner plans on weighted terrain, keeping its promise
+// (kCapTerrain) or choosing as if every move cost the same (kCapCostBlind), so
+// the CLI, the GUI and lessons accept any planner with --costs. A planner
+// that cannot do either needs a refusal in those clients first.
+TEST_CASE("every planner runs on weighted terrain, with exactly one of the two terrain capabilities") {
+  for (const PlannerInfo& info : plannerRegistry()) {
+    INFO(info.id);
+    CHECK(info.has(kCapTerrain) != info.has(kCapCostBlind));
+  }
+}

@@ -70,13 +70,12 @@ int cmdNavigate(int argc, char** argv) {
       "The exit code is 0 whenever the run finished, whatever reached says; a bad start or goal, or a planner\n"
       "that needs the other connectivity, is exit 2. With --costs the map's letters take the file's costs: the agent\n"
       "believes unknown cells cost 1 and learns each cell's cost when it senses it; cost is then the weighted\n"
-      "length, and a planner without the terrain capability is exit 2.");
+      "length.");
   return runCommand(args, argc, argv, [&] {
     requireOneQuerySource(args);
     const PlannerInfo& info = plannerById(args.str("planner"));
     const Connectivity connectivity = connectivityOf(args);
     requireConnectivity(info, connectivity);
-    requireTerrain(info, args);
     const SearchOptions search = searchOptionsOf(args, info);
     NavigatorOptions options;
     options.sensorRadius = static_cast<int>(args.integer("sensor", 1, Grid::kMaxSide));

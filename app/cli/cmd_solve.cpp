@@ -30,12 +30,11 @@ int cmdSolve(int argc, char** argv) {
       "spent its work bound --max-expansions and gave up), micros is the wall time of that one search\n"
       "(reset + run; anytime planners also every improving search, unless --first). Dynamic planners do one\n"
       "static search each. With --costs the map's letters take the file's costs (a letter it does not give is an\n"
-      "error) and cost is the weighted length; a planner without the terrain capability is exit 2.");
+      "error) and cost is the weighted length (cost-blind planners such as bfs choose as if every move cost 1).");
   return runCommand(args, argc, argv, [&] {
     const PlannerInfo& info = plannerById(args.str("planner"));
     const Connectivity connectivity = connectivityOf(args);
     requireConnectivity(info, connectivity);
-    requireTerrain(info, args);
     const SearchOptions options = searchOptionsOf(args, info);
     const Grid grid = loadMapOf(args, connectivity);
     const std::vector<ScenarioEntry> entries = loadScenario(args.str("scen"), &grid);

@@ -110,16 +110,7 @@ void requireConnectivity(const PlannerInfo& planner, Connectivity connectivity) 
 
 void addCostsOption(Args& args) {
   args.optional("costs", "FILE",
-                "terrain costs for the map's letters, one 'LETTER COST' line each (cost 1..255, 0 = blocked); "
-                "only for planners with the terrain capability");
-}
-
-void requireTerrain(const PlannerInfo& planner, const Args& args) {
-  if (!args.has("costs") || planner.runsOnTerrain()) return;
-  std::string ids;
-  for (const PlannerInfo& p : plannerRegistry())
-    if (p.runsOnTerrain()) ids += (ids.empty() ? "" : ", ") + p.id;
-  throw ArgError("--costs: " + planner.id + " does not plan on weighted terrain (planners that do: " + ids + ")");
+                "terrain costs for the map's letters, one 'LETTER COST' line each (cost 1..255, 0 = blocked)");
 }
 
 Grid loadMapOf(const Args& args, Connectivity connectivity) {

@@ -37,10 +37,6 @@ void requireConnectivity(const PlannerInfo& planner, Connectivity connectivity);
 
 // --costs FILE: a terrain costs file for --map ("LETTER COST" lines).
 void addCostsOption(Args& args);
-// ArgError unless --costs is absent or the planner plans on weighted terrain
-// (kCapTerrain): "--costs: PLANNER does not plan on weighted terrain (planners
-// that do: ...)". Checked before any file is read.
-void requireTerrain(const PlannerInfo& planner, const Args& args);
 // The grid of --map, its letters' costs from --costs when given (MapError on a bad file).
 Grid loadMapOf(const Args& args, Connectivity connectivity);
 

@@ -300,12 +300,6 @@ void Parser::readPanes(const toml::table& root, const SearchOptions& base, Lesso
     if (!info) fail(*plannerNode, "unknown planner " + quote(id) + " (planners: " + joined(ids) + ")");
     if (!info->supports(lesson.world.connectivity()))
       fail(*plannerNode, id + " needs 8-connected grids (connectivity = 8)");
-    if (!lesson.world.unitCosts() && !info->runsOnTerrain()) {
-      std::vector<std::string> terrain;
-      for (const PlannerInfo& p : plannerRegistry())
-        if (p.runsOnTerrain()) terrain.push_back(p.id);
-      fail(*plannerNode, id + " does not plan on weighted terrain (planners that do: " + joined(terrain) + ")");
-    }
     std::set<std::string> known = {"planner", "tie_break", "heuristic", "order"};
     for (const ParamSpec& spec : info->params) known.insert(spec.id);
     for (auto&& [key, value] : *t) {
