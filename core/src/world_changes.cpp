@@ -18,7 +18,7 @@ namespace replan {
 namespace {
 
 constexpr std::string_view kSpaces = " \t\r\v\f";
-constexpr std::string_view kExpected = "expected 'at STEP block X,Y' or 'at STEP free X,Y'";
+constexpr std::string_view kExpected = "expected 'at STEP block X,Y', 'at STEP free X,Y' or 'at STEP cost X,Y C'";
 
 std::string_view trim(std::string_view s) {
   const size_t b = s.find_first_not_of(kSpaces);
@@ -69,13 +69,29 @@ WorldChange parseLine(std::string_view text, const std::string& name, int line, 
     throw fail("step " + quoted(stepText) + " is not a non-negative integer");
 
   const std::string_view verb = nextWord(rest);
-  if (verb.empty()) throw fail("missing 'block' or 'free' after the step");
+  if (verb.empty()) throw fail("missing 'block', 'free' or 'cost' after the step");
+  const bool isCost = verb == "cost";
   if (verb == "block") change.blocked = true;
   else if (verb == "free") change.blocked = false;
-  else throw fail("unknown change " + quoted(verb) + " (expected 'block' or 'free')");
+  else if (!isCost) throw fail("unknown change " + quoted(verb) + " (expected 'block', 'free' or 'cost')");
 
   std::string_view coords = trim(rest);
   if (coords.empty()) throw fail("missing coordinates X,Y after '" + std::string(verb) + "'");
+  if (isCost) {
+    // The cost is the last word; the coordinates (which may hold spaces) are before it.
+    const size_t split = coords.find_last_of(kSpaces);
+    const std::string_view costText = split == std::string_view::npos ? std::string_view{} : coords.substr(split + 1);
+    if (split == std::string_view::npos || costText.find(',') != std::string_view::npos ||
+        trim(coords.substr(0, split)).back() == ',')
+      throw fail("missing cost C after the coordinates (expected 'at STEP cost X,Y C', C in 0..255)");
+    coords = trim(coords.substr(0, split));
+    std::string_view costRest = costText;
+    unsigned value = 0;
+    if (costText.front() == '-' || !takeInteger(costRest, value) || !costRest.empty() || value > 255)
+      throw fail("cost " + quoted(costText) + " is not an integer in 0..255 (0 = blocked)");
+    change.cost = static_cast<uint8_t>(value);
+    change.blocked = value == 0;
+  }
   const std::string_view coordsText = coords;
   const std::string badCoords = "coordinates " + quoted(coordsText) + " are not X,Y (two integers)";
   if (!takeInteger(coords, change.cell.x)) throw fail(badCoords);
@@ -165,15 +181,28 @@ std::vector<WorldChange> loadWorldChanges(const std::string& path, const Grid* g
 }
 
 void writeWorldChanges(std::ostream& out, const std::vector<WorldChange>& changes) {
-  for (const WorldChange& c : changes)
+  for (const WorldChange& c : changes) {
+    if (c.cost) {
+      out << "at " << c.atMove << " cost " << c.cell.x << ',' << c.cell.y << ' ' << static_cast<unsigned>(*c.cost) << '\n';
+      continue;
+    }
     out << "at " << c.atMove << (c.blocked ? " block " : " free ") << c.cell.x << ',' << c.cell.y << '\n';
+  }
 }
+
+namespace {
+
+bool applyOne(Navigator& navigator, const WorldChange& c) {
+  return c.cost ? navigator.setTrueCost(c.cell, *c.cost) : navigator.setTrueCell(c.cell, c.blocked);
+}
+
+}  // namespace
 
 AppliedChanges applyWorldChanges(Navigator& navigator, const std::vector<WorldChange>& changes, uint64_t moveCount) {
   AppliedChanges out;
   for (const WorldChange& c : changes) {
     if (c.atMove != moveCount) continue;
-    if (navigator.setTrueCell(c.cell, c.blocked)) ++out.applied;
+    if (applyOne(navigator, c)) ++out.applied;
     else out.refused.push_back(c);
   }
   return out;
@@ -188,7 +217,7 @@ AppliedChanges WorldChangeScript::applyDue(Navigator& navigator) {
   AppliedChanges out;
   for (; next_ < changes_.size() && changes_[next_].atMove <= navigator.moves(); ++next_) {
     const WorldChange& c = changes_[next_];
-    if (navigator.setTrueCell(c.cell, c.blocked)) ++out.applied;
+    if (applyOne(navigator, c)) ++out.applied;
     else out.refused.push_back(c);
   }
   return out;

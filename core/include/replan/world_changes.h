@@ -3,6 +3,12 @@
 //   # comment (also after a change)
 //   at 3 block 4,5     when the agent has made 3 moves, cell x=4, y=5 becomes blocked
 //   at 10 free 4,5     ... and free again after 10 moves
+//   at 12 cost 4,5 7   ... and costs 7 to enter after 12 moves (0 = blocked)
+//
+// On weighted terrain: `block` is cost 0; `free` makes a blocked cell
+// passable at cost 1 and leaves a passable cell's cost as it is (it means
+// "passable", as on a plain map); `cost X,Y C` sets the cost exactly (C in
+// 0..255, 0 = blocked), so `cost X,Y 1` is the way to clear a costly cell.
 //
 // STEP is the agent's move count at which the change applies (0 = before the
 // first move). Blank lines and CRLF line ends are accepted; anything else is a
@@ -13,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <istream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +35,8 @@ struct WorldChange {
   Point cell;
   bool blocked = true;
   int line = 0;  // line number in the file, for messages
+  // Set for a `cost` line: the exact cost (then blocked == (*cost == 0)).
+  std::optional<uint8_t> cost;
   friend bool operator==(const WorldChange&, const WorldChange&) = default;
 };
 
@@ -40,7 +49,7 @@ std::vector<WorldChange> loadWorldChanges(const std::string& path, const Grid* g
 void writeWorldChanges(std::ostream& out, const std::vector<WorldChange>& changes);
 
 struct AppliedChanges {
-  size_t applied = 0;                // accepted by Navigator::setTrueCell
+  size_t applied = 0;                // accepted by Navigator::setTrueCell / setTrueCost
   std::vector<WorldChange> refused;  // e.g. blocking the agent's cell or the goal
 };
 
