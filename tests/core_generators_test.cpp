@@ -128,3 +128,57 @@ TEST_CASE("generator names round-trip") {
   for (GeneratorKind k : kGeneratorKinds) REQUIRE(parseGenerator(generatorName(k)) == k);
   REQUIRE(!parseGenerator("nope"));
 }
+
+TEST_CASE("terrain blobs: seeded, costs from the palette, walls untouched, about the coverage asked") {
+  const Grid walls = randomGrid(64, 48, 0.2, 7, Connectivity::Eight);
+  Grid a = walls, b = walls, c = walls;
+  const size_t painted = paintTerrainBlobs(a, 11);
+  CHECK(paintTerrainBlobs(b, 11) == painted);
+  CHECK(a == b);
+  paintTerrainBlobs(c, 12);
+  CHECK_FALSE(a == c);
+  size_t freeCells = 0, costly = 0;
+  std::vector<int> seen(256, 0);
+  for (Cell i = 0; i < a.cellCount(); ++i) {
+    REQUIRE(a.blocked(i) == walls.blocked(i));
+    if (a.blocked(i)) continue;
+    ++freeCells;
+    REQUIRE(a.cost(i) <= 7);
+    if (a.cost(i) > 1) ++costly;
+    ++seen[a.cost(i)];
+  }
+  CHECK(costly == painted);
+  CHECK(painted >= static_cast<size_t>(0.35 * static_cast<double>(freeCells)));
+  CHECK(painted <= static_cast<size_t>(0.6 * static_cast<double>(freeCells)));
+  for (int cost = 2; cost <= 7; ++cost) CHECK(seen[static_cast<size_t>(cost)] > 0);
+
+  // Blobs, not speckle: most painted cells have a painted 4-neighbour of the same cost.
+  size_t alone = 0;
+  for (Cell i = 0; i < a.cellCount(); ++i) {
+    if (a.blocked(i) || a.cost(i) == 1) continue;
+    const Point p = a.point(i);
+    bool twin = false;
+    for (const Point d : {Point{1, 0}, Point{-1, 0}, Point{0, 1}, Point{0, -1}}) {
+      const Point q{p.x + d.x, p.y + d.y};
+      twin = twin || (a.inBounds(q) && a.cost(q) == a.cost(i));
+    }
+    alone += twin ? 0 : 1;
+  }
+  CHECK(alone * 10 < painted);
+
+  TerrainBlobOptions one;
+  one.costs = {9};
+  one.coverage = 0.1;
+  Grid d = walls;
+  paintTerrainBlobs(d, 3, one);
+  for (Cell i = 0; i < d.cellCount(); ++i)
+    if (!d.blocked(i)) REQUIRE((d.cost(i) == 1 || d.cost(i) == 9));
+
+  one.costs = {1};
+  CHECK_THROWS_AS(paintTerrainBlobs(d, 3, one), std::invalid_argument);
+  one.costs = {};
+  CHECK_THROWS_AS(paintTerrainBlobs(d, 3, one), std::invalid_argument);
+  Grid full(4, 4);
+  for (Cell i = 0; i < full.cellCount(); ++i) full.setBlocked(i, true);
+  CHECK(paintTerrainBlobs(full, 1) == 0);
+}

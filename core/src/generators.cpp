@@ -1,6 +1,7 @@
 #include "replan/generators.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -159,6 +160,54 @@ Grid roomsWithDoors(int width, int height, uint64_t seed, Connectivity connectiv
     (void)split;
   }
   return g;
+}
+
+size_t paintTerrainBlobs(Grid& g, uint64_t seed, const TerrainBlobOptions& o) {
+  if (o.costs.empty()) throw std::invalid_argument("paintTerrainBlobs: no costs");
+  for (uint8_t c : o.costs)
+    if (c < 2) throw std::invalid_argument("paintTerrainBlobs: costs must be 2..255 (0 would block cells, 1 is plain)");
+  if (!(o.coverage >= 0.0 && o.coverage <= 1.0)) throw std::invalid_argument("paintTerrainBlobs: coverage outside [0,1]");
+  const int maxRadius = o.maxRadius > 0 ? o.maxRadius : std::max(o.minRadius + 1, std::min(g.width(), g.height()) / 16);
+  if (o.minRadius < 1 || maxRadius < o.minRadius) throw std::invalid_argument("paintTerrainBlobs: bad blob radii");
+
+  const Cell n = g.cellCount();
+  std::vector<Cell> freeCells;
+  for (Cell c = 0; c < n; ++c)
+    if (!g.blocked(c)) freeCells.push_back(c);
+  if (freeCells.empty()) return 0;
+  const size_t target = static_cast<size_t>(o.coverage * static_cast<double>(freeCells.size()));
+  std::vector<uint32_t> blobOf(static_cast<size_t>(n), 0);  // last blob that painted the cell (0 = none)
+  std::vector<Cell> frontier;
+  Rng rng(seed);
+  size_t painted = 0;
+  // A blob that finds no room (a tiny pocket) still counts, so enclosed maps end.
+  const uint32_t maxBlobs = static_cast<uint32_t>(64 + 16 * freeCells.size() / (static_cast<size_t>(o.minRadius) * o.minRadius));
+  for (uint32_t blob = 1; painted < target && blob <= maxBlobs; ++blob) {
+    const int radius = o.minRadius + rng.below(maxRadius - o.minRadius + 1);
+    const size_t size = static_cast<size_t>(3.14159 * radius * radius) + 1;
+    const uint8_t cost = o.costs[static_cast<size_t>(rng.below(static_cast<int>(o.costs.size())))];
+    frontier.assign(1, freeCells[static_cast<size_t>(rng.below(static_cast<int>(freeCells.size())))]);
+    blobOf[static_cast<size_t>(frontier[0])] = blob;
+    for (size_t grown = 0; grown < size && !frontier.empty(); ++grown) {
+      // A random frontier cell joins the blob; its free neighbours join the frontier.
+      const size_t pick = static_cast<size_t>(rng.below(static_cast<int>(frontier.size())));
+      const Cell c = frontier[pick];
+      frontier[pick] = frontier.back();
+      frontier.pop_back();
+      painted += g.cost(c) == 1 ? 1 : 0;
+      g.setCost(c, cost);
+      const Point p = g.point(c);
+      for (const Point d : {Point{1, 0}, Point{-1, 0}, Point{0, 1}, Point{0, -1}}) {
+        const Point q{p.x + d.x, p.y + d.y};
+        if (!g.inBounds(q) || g.blocked(q)) continue;
+        const Cell qc = g.index(q);
+        if (blobOf[static_cast<size_t>(qc)] == blob) continue;
+        blobOf[static_cast<size_t>(qc)] = blob;
+        frontier.push_back(qc);
+      }
+    }
+  }
+  return painted;
 }
 
 std::string_view generatorName(GeneratorKind k) {

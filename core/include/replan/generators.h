@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "replan/grid.h"
 
@@ -44,6 +45,23 @@ Grid depthFirstMaze(int width, int height, uint64_t seed, Connectivity connectiv
 // (when the grid allows) and split until no side exceeds `maxRoom`.
 Grid roomsWithDoors(int width, int height, uint64_t seed, Connectivity connectivity = Connectivity::Eight,
                     int minRoom = 3, int maxRoom = 10);
+
+// Terrain blobs: organic patches of costly cells painted over the free cells
+// of a grid (walls are never touched, so nothing becomes blocked and every
+// path stays open). Each blob grows from a random free cell by adding random
+// free neighbours of the cells it holds (4-connected), up to a random size
+// for radius minRadius..maxRadius, and takes one cost of `costs`; later blobs
+// paint over earlier ones. Blobs are added until about `coverage` of the free
+// cells are painted (or too many blobs found no room).
+struct TerrainBlobOptions {
+  std::vector<uint8_t> costs = {2, 3, 4, 5, 6, 7};  // each 2..255
+  double coverage = 0.35;
+  int minRadius = 1;
+  int maxRadius = 0;  // 0: a sixteenth of the shorter side, at least minRadius + 1
+};
+// Returns how many cells of cost 1 it painted. std::invalid_argument for a
+// cost below 2, no costs, a coverage outside [0,1] or bad radii.
+size_t paintTerrainBlobs(Grid& grid, uint64_t seed, const TerrainBlobOptions& options = {});
 
 // One table of generators for the GUI and the CLI.
 enum class GeneratorKind : uint8_t { Empty, Random, RecursiveDivision, DepthFirst, Rooms };
