@@ -10,11 +10,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <string>
 
 #include "oracle.h"
+#include "terrain_oracle.h"
 #include "png.h"
 #include "replan/registry.h"
 #include "replan/study.h"
@@ -236,4 +238,106 @@ TEST_CASE("bench refuses an unsatisfiable density with exit 2 before any run") {
   CHECK_THAT(r.err, !Catch::Contains("internal error"));
   CHECK_THAT(r.err, !Catch::Contains("runs, last:"));  // no navigation ran, not even for 10x10
   CHECK(r.out.empty());
+}
+
+// --- weighted terrain (bench --terrain, --cost-changes) ---------------------------
+
+namespace {
+
+StudyConfig terrainConfig() {
+  StudyConfig c = tinyConfig();
+  c.terrain = true;
+  c.costChanges = 6;
+  c.planners.clear();
+  for (const std::string& id : dynamicPlannerIds())
+    if (findPlanner(id)->runsOnTerrain()) c.planners.push_back(id);
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("terrain study worlds: seeded, walls as without terrain, blobs of costs 2..7, cost changes ahead") {
+  const StudyConfig t = terrainConfig();
+  StudyConfig plain = t;
+  plain.terrain = false;
+  plain.costChanges = 0;
+  REQUIRE_FALSE(t.planners.empty());
+  for (int size : t.sizes)
+    for (int s = 0; s < t.seeds; ++s) {
+      const StudyWorld a = makeStudyWorld(t, size, s), b = makeStudyWorld(t, size, s);
+      CHECK(a.grid == b.grid);
+      CHECK(a.costChanges == b.costChanges);
+      const StudyWorld walls = makeStudyWorld(plain, size, s);
+      size_t costly = 0;
+      for (Cell c = 0; c < a.grid.cellCount(); ++c) {
+        if (a.grid.blocked(c)) continue;
+        REQUIRE(a.grid.cost(c) >= 1);
+        REQUIRE(a.grid.cost(c) <= 7);
+        costly += a.grid.cost(c) > 1;
+      }
+      CHECK(costly > 0);
+      if (a.seed == walls.seed)  // the same wall grid got through
+        for (Cell c = 0; c < a.grid.cellCount(); ++c) REQUIRE(a.grid.blocked(c) == walls.grid.blocked(c));
+      CHECK(a.optimalCost == Approx(terrain_oracle::shortestCost(a.grid, a.start, a.goal)));
+      REQUIRE(a.costChanges.size() == 6);
+      Grid now = a.grid;
+      for (size_t i = 0; i < a.costChanges.size(); ++i) {
+        const WorldChange& c = a.costChanges[i];
+        if (i) CHECK(c.atMove >= a.costChanges[i - 1].atMove);
+        REQUIRE(c.cost.has_value());
+        CHECK(*c.cost >= 1);
+        CHECK(*c.cost <= 7);
+        CHECK_FALSE(now.blocked(c.cell));
+        CHECK(*c.cost != now.cost(c.cell));  // every change changes something
+        now.setCost(c.cell, *c.cost);
+      }
+    }
+  StudyConfig other = t;
+  other.baseSeed = 2;
+  CHECK_FALSE(makeStudyWorld(other, 20, 0).grid == makeStudyWorld(t, 20, 0).grid);
+}
+
+TEST_CASE("terrain study: reproducible, the cost changes happen during the runs, every run reaches the goal") {
+  const StudyConfig t = terrainConfig();
+  const std::vector<StudyRun> a = runStudy(t), b = runStudy(t);
+  REQUIRE(a.size() == t.sizes.size() * static_cast<size_t>(t.seeds) * t.planners.size());
+  uint64_t applied = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    INFO(a[i].planner << " " << a[i].size << " seed " << a[i].seedIndex);
+    CHECK(a[i].result.reached);
+    CHECK(a[i].result.cost == b[i].result.cost);
+    CHECK(a[i].result.expanded == b[i].result.expanded);
+    CHECK(a[i].costChangesApplied == b[i].costChangesApplied);
+    CHECK(a[i].costChangesApplied <= 6);
+    applied += a[i].costChangesApplied;
+  }
+  // The changes are timed within the shortest path's length, which no run beats.
+  CHECK(applied == 6 * a.size());
+}
+
+TEST_CASE("bench --terrain --cost-changes prints the three tables, terrain planners only; refusals are exit 2") {
+  const cli_test::Run md = runCli("bench --terrain --cost-changes 4 --sizes 10,20 --seeds 2");
+  REQUIRE(md.code == 0);
+  for (const char* title : {"### Planning time (ms)", "### Expanded nodes", "### Trajectory cost"})
+    CHECK(md.out.find(title) != std::string::npos);
+  CHECK(md.out.find("terrain blobs of costs 2,3,4,5,6,7") != std::string::npos);
+  CHECK(md.out.find("4 cost changes per world during each run") != std::string::npos);
+  const std::vector<std::string> defaults = dynamicPlannerIds();
+  for (const PlannerInfo& p : plannerRegistry()) {
+    const bool listed = md.out.find("| " + p.name + " |") != std::string::npos;
+    const bool isDefault = std::find(defaults.begin(), defaults.end(), p.id) != defaults.end();
+    INFO(p.id);
+    CHECK(listed == (isDefault && p.runsOnTerrain()));
+  }
+  // Planners that do not run on terrain are refused with the message solve gives for --costs.
+  std::string blind;
+  for (const PlannerInfo& p : plannerRegistry())
+    if (!p.runsOnTerrain() && p.kind == PlannerKind::Dynamic) blind = p.id;
+  if (!blind.empty()) {
+    const cli_test::Run r = runCli("bench --terrain --sizes 10 --seeds 1 --planners " + blind);
+    CHECK(r.code == 2);
+    CHECK(r.err.find("--terrain: " + blind + " does not plan on weighted terrain") != std::string::npos);
+  }
+  CHECK(runCli("bench --cost-changes 3 --sizes 10 --seeds 1").code == 2);  // needs --terrain
+  CHECK(runCli("bench --terrain --cost-changes -1 --sizes 10 --seeds 1").code == 2);
 }

@@ -95,6 +95,11 @@ bool Args::has(const std::string& name) const {
   return values_.count(name) || !s.defaultValue.empty();
 }
 
+bool Args::given(const std::string& name) const {
+  spec(name);
+  return values_.count(name) > 0;
+}
+
 bool Args::isSet(const std::string& name) const {
   if (spec(name).kind != Kind::Flag) throw std::logic_error("--" + name + " is not a switch");
   return values_.count(name) != 0;

@@ -58,6 +58,8 @@ class Args {
 
   // True if the option was given (or, for optional ones, has a default).
   bool has(const std::string& name) const;
+  // True only if the option was given on the command line (not by its default).
+  bool given(const std::string& name) const;
   // The raw value (the default if not given). ArgError if absent without default.
   std::string str(const std::string& name) const;
   // Whole number in [min, max]: optional '-' and digits only, no '+', blanks

@@ -30,10 +30,22 @@ std::string displayName(const std::string& id) {
   return info ? info->name : id;
 }
 
-void writeConditions(std::ostream& out, const StudyConfig& c) {
+void writeConditions(std::ostream& out, const StudyConfig& c, const std::vector<StudyRun>& runs) {
   out << "Seeds: " << c.seeds << " per size (base seed " << c.baseSeed << "), obstacle density " << c.density << ", "
       << static_cast<int>(c.connectivity) << "-connected, sensor radius " << c.sensorRadius << ", "
       << (c.knownWorld ? "known" : "unknown") << " world, start and goal in opposite corners";
+  if (c.terrain) {
+    out << ", terrain blobs of costs";
+    for (size_t i = 0; i < c.terrainBlobs.costs.size(); ++i)
+      out << (i ? "," : " ") << static_cast<int>(c.terrainBlobs.costs[i]);
+    out << " over about " << static_cast<int>(c.terrainBlobs.coverage * 100 + 0.5) << "% of the free cells";
+    if (c.costChanges > 0) {
+      uint64_t applied = 0;
+      for (const StudyRun& r : runs) applied += r.costChangesApplied;
+      out << ", " << c.costChanges << " cost changes per world during each run (" << applied << " applied in "
+          << runs.size() << " runs; a run that ends early misses the later ones)";
+    }
+  }
   if (c.replan == NavigatorOptions::Replan::EveryChange) out << ", replanning after every sensed change";
   if (c.search.lookahead > 0) out << ", lookahead " << c.search.lookahead;
   if (c.search.heuristic) out << ", heuristic " << heuristicName(*c.search.heuristic);
@@ -105,7 +117,7 @@ void writeMarkdown(std::ostream& out, const StudyConfig& config, const std::vect
     }
     out << "\n";
   }
-  writeConditions(out, config);
+  writeConditions(out, config, runs);
 }
 
 void writeTsv(std::ostream& out, const StudyConfig& config, const std::vector<StudyRun>& runs) {

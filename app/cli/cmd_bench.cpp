@@ -13,6 +13,7 @@
 #include "progress.h"
 #include "replan/registry.h"
 #include "replan/study.h"
+#include "replan/terrain_costs.h"
 
 namespace replan::cli {
 
@@ -31,15 +32,24 @@ int cmdBench(int argc, char** argv, PlotWriter drawPlot) {
                 "when the non-incremental planners search again after a sensed change", "invalidated")
       .flag("known", "the agent knows the world from the start (default: unknown, free-space assumption)")
       .optional("planners", "ID,ID,...", "planners to compare (default: every dynamic planner)", joinIds(dynamicPlannerIds()))
+      .flag("terrain", "weighted terrain: blobs of costs 2..7 over about 35% of the free cells of every world (only "
+                       "planners that run on terrain by default)")
+      .optional("cost-changes", "N", "with --terrain: N cost changes of the true world per run (seeded, the same for "
+                                     "every planner), each a few cells ahead on the shortest path", "0")
       .optional("format", "md|tsv", "md: the paper's three tables; tsv: planner size metric mean ci95 n", "md")
       .optional("plot", "FILE.png", "also draw the three metrics against grid size into a PNG")
       .optional("plot-size", "WxH", "size of the plot image", "1200x900");
   // Smaller-g ties by default: with them Forward A* expands as many cells as
   // the paper reports (larger-g ties make it ~30x cheaper on these worlds).
   addSearchOptions(args, "smaller-g");
+  addCostsOption(args);
   args      .note("Progress goes to stderr, tables to stdout. Planning time is wall time inside the planner, one run at a\n"
             "time (no parallel runs, so times are not disturbed by each other).\n"
-            "Example: replan-cli bench --sizes 128,256,512,1024 --seeds 5 --plot big.png");
+            "With --terrain every world is also painted with blobs of costly cells (the trajectory cost is then the sum\n"
+            "of the entered cells' costs times the move lengths); --costs FILE paints with that file's costs above 1\n"
+            "instead (and implies --terrain). A planner that does not run on terrain is refused (exit 2).\n"
+            "Example: replan-cli bench --sizes 128,256,512,1024 --seeds 5 --plot big.png\n"
+            "Example: replan-cli bench --terrain --cost-changes 20 --sizes 50,100,200");
   return runCommand(args, argc, argv, [&] {
     if (args.has("plot") && !drawPlot) return handOverToRenderer(argc, argv);  // returns only if that failed
     StudyConfig config;
@@ -55,9 +65,34 @@ int cmdBench(int argc, char** argv, PlotWriter drawPlot) {
                         ? NavigatorOptions::Replan::WhenInvalidated
                         : NavigatorOptions::Replan::EveryChange;
     config.search = studySearchOptionsOf(args);
+    // --costs: the blobs take the file's costs above 1 instead of 2..7.
+    config.terrain = args.isSet("terrain") || args.given("costs");
+    config.costChanges = static_cast<int>(args.integer("cost-changes", 0, 1'000'000));
+    if (config.costChanges > 0 && !config.terrain) throw ArgError("--cost-changes: needs --terrain (or --costs)");
     config.planners = args.list("planners");
-    for (const std::string& id : config.planners)  // ArgError listing valid ids, or for the wrong connectivity
-      requireConnectivity(plannerById(id), config.connectivity);
+    if (config.terrain && !args.given("planners")) {
+      std::vector<std::string> onTerrain;
+      for (const std::string& id : config.planners)
+        if (plannerById(id).runsOnTerrain()) onTerrain.push_back(id);
+      config.planners = onTerrain;
+    }
+    for (const std::string& id : config.planners) {  // ArgError listing valid ids, or for the wrong connectivity
+      const PlannerInfo& info = plannerById(id);
+      requireConnectivity(info, config.connectivity);
+      if (config.terrain && !info.runsOnTerrain()) {
+        if (args.given("costs")) requireTerrain(info, args);  // the same message as solve's
+        throw ArgError("--terrain: " + id + " does not plan on weighted terrain (leave out --planners for those that do)");
+      }
+    }
+    if (config.planners.empty()) throw ArgError("--terrain: no planner of --planners runs on weighted terrain");
+    if (args.given("costs")) {
+      const TerrainCosts costs = loadTerrainCosts(args.str("costs"));
+      config.terrainBlobs.costs.clear();
+      for (char letter : costs.letters())
+        if (costs.costOf(letter) > 1) config.terrainBlobs.costs.push_back(static_cast<uint8_t>(costs.costOf(letter)));
+      if (config.terrainBlobs.costs.empty())
+        throw ArgError("--costs: " + args.str("costs") + " gives no cost above 1 to paint terrain with");
+    }
     const std::string format = args.choice("format", {"md", "tsv"});
     PlotSize plotSize{};
     if (args.has("plot")) {

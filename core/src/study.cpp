@@ -1,5 +1,6 @@
 #include "replan/study.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -13,12 +14,54 @@ namespace {
 
 // Plain Dijkstra for the true-world optimum (and the solvability check):
 // independent of the planners being measured.
-double trueOptimalCost(const Grid& g, Point s, Point t) {
+double trueOptimalCost(const Grid& g, Point s, Point t, std::vector<Cell>* path = nullptr) {
   std::unique_ptr<Planner> p = makePlanner("dijkstra");
   Problem problem{&g, s, t, {}};
   p->reset(problem);
   p->run();
-  return p->status() == Status::Found ? p->pathCost() : kInf;
+  if (p->status() != Status::Found) return kInf;
+  if (path) *path = p->path();
+  return p->pathCost();
+}
+
+// The world's scripted cost changes (StudyConfig::costChanges), seeded.
+std::vector<WorldChange> makeCostChanges(const StudyConfig& config, const Grid& grid, const std::vector<Cell>& path,
+                                         uint64_t seed) {
+  std::vector<WorldChange> changes;
+  if (config.costChanges <= 0 || path.size() < 2) return changes;
+  Rng rng(seed ^ 0xC057C4A96E5ull);
+  const int lastMove = static_cast<int>(path.size()) - 2;  // moves 0..lastMove happen on the shortest path
+  for (int i = 0; i < config.costChanges; ++i) {
+    WorldChange c;
+    c.atMove = static_cast<uint64_t>(rng.below(lastMove + 1));
+    const size_t ahead = std::min(path.size() - 1, static_cast<size_t>(c.atMove) + 1 + static_cast<size_t>(rng.below(6)));
+    const Point anchor = grid.point(path[ahead]);
+    c.cell = anchor;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      const Point q{anchor.x + rng.below(5) - 2, anchor.y + rng.below(5) - 2};
+      if (grid.inBounds(q) && !grid.blocked(q)) {
+        c.cell = q;
+        break;
+      }
+    }
+    changes.push_back(c);
+  }
+  std::stable_sort(changes.begin(), changes.end(),
+                   [](const WorldChange& a, const WorldChange& b) { return a.atMove < b.atMove; });
+  // New costs in the order they apply, each different from the cell's cost then.
+  std::vector<uint8_t> palette{1};
+  for (uint8_t cost : config.terrainBlobs.costs)
+    if (std::find(palette.begin(), palette.end(), cost) == palette.end()) palette.push_back(cost);
+  Grid now = grid;
+  for (WorldChange& c : changes) {
+    uint8_t cost = now.cost(c.cell);
+    if (palette.size() < 2) palette.push_back(2);
+    while (cost == now.cost(c.cell)) cost = palette[static_cast<size_t>(rng.below(static_cast<int>(palette.size())))];
+    c.cost = cost;
+    c.blocked = false;
+    now.setCost(c.cell, cost);
+  }
+  return changes;
 }
 
 // Student's t critical value for a two-sided 95% interval.
@@ -46,8 +89,13 @@ StudyWorld makeStudyWorld(const StudyConfig& config, int size, int seedIndex,
     Grid g = randomGrid(size, size, config.density, seed, config.connectivity);
     g.setBlocked(start, false);
     g.setBlocked(goal, false);
-    const double cost = trueOptimalCost(g, start, goal);
-    if (cost < kInf) return {std::move(g), start, goal, seed, cost};
+    if (config.terrain) paintTerrainBlobs(g, seed ^ 0x7E4A1Bull, config.terrainBlobs);
+    std::vector<Cell> path;
+    const double cost = trueOptimalCost(g, start, goal, &path);
+    if (cost < kInf) {
+      std::vector<WorldChange> changes = makeCostChanges(config, g, path, seed);
+      return {std::move(g), start, goal, seed, cost, std::move(changes)};
+    }
     if (onFailedAttempt) onFailedAttempt(attempt + 1);
   }
   char density[32];
@@ -93,10 +141,20 @@ std::vector<StudyRun> runStudy(const StudyConfig& config,
         run.size = size;
         run.seedIndex = s;
         run.optimalCost = world.optimalCost;
+        WorldChangeScript script(world.costChanges);
+        run.costChangesApplied += script.applyDue(navigator).applied;
         // The first plan is complete once the navigator leaves its first Planning phase.
         while (!navigator.done() && navigator.phase() == NavPhase::Planning) navigator.step();
         run.firstPlanCost = planner->pathCost();
-        run.result = navigator.run();
+        if (script.finished()) {
+          run.result = navigator.run();
+        } else {
+          while (!navigator.done()) {
+            navigator.stepMove();
+            run.costChangesApplied += script.applyDue(navigator).applied;
+          }
+          run.result = navigator.result();
+        }
         runs.push_back(std::move(run));
         doneWork += static_cast<uint64_t>(size) * static_cast<uint64_t>(size);
         if (progress) progress(doneWork, totalWork, runs.back());

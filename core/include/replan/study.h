@@ -11,8 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "replan/generators.h"
 #include "replan/grid.h"
 #include "replan/navigator.h"
+#include "replan/world_changes.h"
 
 namespace replan {
 
@@ -27,6 +29,15 @@ struct StudyConfig {
   NavigatorOptions::Replan replan = NavigatorOptions::Replan::WhenInvalidated;
   SearchOptions search;  // heuristic, tie-break, neighbour order, lookahead (rtaa, lrta)
   std::vector<std::string> planners = {"forward-astar", "rtaa", "lrta", "lpa", "dstar-lite"};
+  // Weighted terrain: blobs of terrainBlobs.costs painted over the free cells
+  // of every world (paintTerrainBlobs, seeded from the world's seed).
+  bool terrain = false;
+  TerrainBlobOptions terrainBlobs;
+  // Per world this many cost changes of the true world during each run, the
+  // same for every planner: each at a random move, on a cell near the point
+  // the shortest path reaches a few moves later, to a new cost among 1 and
+  // terrainBlobs.costs (never blocked).
+  int costChanges = 0;
 };
 
 struct StudyWorld {
@@ -34,7 +45,8 @@ struct StudyWorld {
   Point start;
   Point goal;
   uint64_t seed = 0;      // the seed that produced this grid
-  double optimalCost = 0; // true-world shortest path cost
+  double optimalCost = 0; // true-world shortest path cost (before any cost change)
+  std::vector<WorldChange> costChanges;  // sorted by atMove; each changes the cell's cost when applied in order
 };
 
 // No solvable world within kMaxWorldAttempts: the density is too high for the
@@ -63,6 +75,7 @@ struct StudyRun {
   NavigationResult result;
   double optimalCost = 0;    // true world
   double firstPlanCost = 0;  // cost of the planner's first plan, on the agent's initial knowledge
+  uint64_t costChangesApplied = 0;  // of the world's costChanges, those the run lived to see
 };
 
 // Runs everything; after each run progress(done, total, last) with work
