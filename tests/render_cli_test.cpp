@@ -135,6 +135,47 @@ TEST_CASE("render with a map file, light theme, known world, 4-connected", "[ren
   requireImage(frames(dir).back(), 300, 300);
 }
 
+TEST_CASE("render --costs runs on the map's terrain; cost lines of --changes apply; blind planners are refused",
+          "[render][cli]") {
+  // A corridor through two cells of cost 5: every route pays 1 + 5 + 5 + 1 + 1 + 1 + 1 = 15.
+  const fs::path map = scratch() / "corridor.map", costs = scratch() / "corridor.costs",
+                 changes = scratch() / "corridor.changes";
+  std::ofstream(map) << "type octile\nheight 3\nwidth 8\nmap\n@@@@@@@@\n..ss....\n@@@@@@@@\n";
+  std::ofstream(costs) << ". 1\ns 5\n@ 0\n";
+  std::ofstream(changes) << "at 0 cost 3,1 1\n";  // before the first move the second costly cell becomes plain
+  std::string terrain, blind;
+  for (const replan::PlannerInfo& p : replan::plannerRegistry()) {
+    if (p.has(replan::kCapTerrain) && p.kind == replan::PlannerKind::Dynamic && terrain.empty()) terrain = p.id;
+    if (!p.runsOnTerrain() && blind.empty()) blind = p.id;
+  }
+  REQUIRE_FALSE(terrain.empty());
+  const std::vector<std::string> base = {"render", "--map", map.string(), "--costs", costs.string(), "--start", "0,1",
+                                         "--goal", "7,1", "--size", "160x120", "--max-frames", "2", "--planner"};
+  std::vector<std::string> args = base;
+  args.insert(args.end(), {terrain, "--out", (scratch() / "terrain").string()});
+  const Run r = cli(args);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find(terrain + ": reached, 7 moves, cost 15,") != std::string::npos);
+  args = base;
+  args.insert(args.end(), {terrain, "--changes", changes.string(), "--out", (scratch() / "changed").string()});
+  const Run c = cli(args);
+  INFO(c.err);
+  REQUIRE(c.code == 0);
+  CHECK(c.err.find(terrain + ": reached, 7 moves, cost 11,") != std::string::npos);
+  if (!blind.empty()) {
+    args = base;
+    args.insert(args.end(), {blind, "--out", (scratch() / "blind").string()});
+    const Run b = cli(args);
+    CHECK(b.code == 2);
+    CHECK(b.err.find("--costs: " + blind + " does not plan on weighted terrain (planners that do: ") != std::string::npos);
+    CHECK_FALSE(fs::exists(scratch() / "blind"));
+  }
+  const Run d = cli({"render", "--costs", costs.string(), "--out", (scratch() / "demo").string()});
+  CHECK(d.code == 2);
+  CHECK(d.err.find("--costs: needs --map") != std::string::npos);
+}
+
 TEST_CASE("render rejects bad input with exit code 2 and a message", "[render][cli]") {
   const std::string out = (scratch() / "bad").string();
   const fs::path file = scratch() / "a_file";

@@ -56,7 +56,16 @@ int run(const Args& args) {
   // --- inputs -------------------------------------------------------------------
   const Connectivity conn = connectivityOf(args);
   const bool demo = !args.has("map");
-  const Grid world = demo ? headless::demoMap(conn) : loadMap(args.str("map"), conn);
+  if (demo && args.has("costs")) throw ArgError("--costs: needs --map (the costs are for a map's letters)");
+  const std::vector<std::string> ids = args.list("planner");
+  if (ids.size() > 4) throw ArgError("--planner: at most 4 planners side by side");
+  std::vector<const PlannerInfo*> infos;
+  for (const std::string& id : ids) {
+    infos.push_back(&plannerById(id));
+    requireConnectivity(*infos.back(), conn);
+    requireTerrain(*infos.back(), args);  // before any file is read
+  }
+  const Grid world = demo ? headless::demoMap(conn) : loadMapOf(args, conn);
   if (!demo && (!args.has("start") || !args.has("goal"))) throw ArgError("--start and --goal are required with --map");
   const Point start = args.has("start") ? args.point("start") : headless::kDemoStart;
   const Point goal = args.has("goal") ? args.point("goal") : headless::kDemoGoal;
@@ -66,13 +75,6 @@ int run(const Args& args) {
                      ") is outside the " + std::to_string(world.width()) + "x" + std::to_string(world.height()) + " map");
     if (world.blocked(p))
       throw ArgError(std::string(name) + ": (" + std::to_string(p.x) + "," + std::to_string(p.y) + ") is blocked");
-  }
-  const std::vector<std::string> ids = args.list("planner");
-  if (ids.size() > 4) throw ArgError("--planner: at most 4 planners side by side");
-  std::vector<const PlannerInfo*> infos;
-  for (const std::string& id : ids) {
-    infos.push_back(&plannerById(id));
-    requireConnectivity(*infos.back(), conn);
   }
   const Args::Dimensions size = args.dimensions("size", 64, 64, 8192);
   const int width = size.width, height = size.height;
@@ -202,8 +204,10 @@ int cmdRender(int argc, char** argv) {
       .flag("known", "the agent knows the whole map from the start (no sensing)")
       .optional("theme", "dark|light", "colour theme (light: high contrast, for projectors)", "dark")
       .flag("no-legend", "leave out the colour key along the bottom")
-      .optional("changes", "FILE", "world changes during the run, lines 'at MOVES block|free X,Y'");
+      .optional("changes", "FILE", "world changes during the run, lines 'at MOVES block|free X,Y' or "
+                                   "'at MOVES cost X,Y C' (C 0..255, 0 = blocked)");
   addConnectivityOption(args);
+  addCostsOption(args);
   addSearchOptions(args);
   args.note("Without --map, `replan-cli render --out frames` exports the demo: D* Lite walking into two walls it "
             "could not see and repairing its plan.\nPrints the number of frames and their folder on stdout; per "
