@@ -137,12 +137,12 @@ TEST_CASE("render with a map file, light theme, known world, 4-connected", "[ren
 
 TEST_CASE("render --costs runs on the map's terrain; cost lines of --changes apply; blind planners are refused",
           "[render][cli]") {
-  // A corridor through two cells of cost 5: every route pays 1 + 5 + 5 + 1 + 1 + 1 + 1 = 15.
+  // A corridor through two cells of cost 5; a move pays the mean of its two cells: 1 + 3 + 5 + 3 + 1 + 1 + 1 = 15.
   const fs::path map = scratch() / "corridor.map", costs = scratch() / "corridor.costs",
                  changes = scratch() / "corridor.changes";
   std::ofstream(map) << "type octile\nheight 3\nwidth 8\nmap\n@@@@@@@@\n..ss....\n@@@@@@@@\n";
   std::ofstream(costs) << ". 1\ns 5\n@ 0\n";
-  std::ofstream(changes) << "at 0 cost 3,1 1\n";  // before the first move the second costly cell becomes plain
+  std::ofstream(changes) << "at 0 cost 3,1 1\n";  // before the first move: 1 + 3 + 3 + 1 + 1 + 1 + 1 = 11
   std::string terrain, blind;
   for (const replan::PlannerInfo& p : replan::plannerRegistry()) {
     if (p.has(replan::kCapTerrain) && p.kind == replan::PlannerKind::Dynamic && terrain.empty()) terrain = p.id;

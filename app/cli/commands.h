@@ -12,6 +12,7 @@ namespace replan::cli {
 int cmdPlanners(int argc, char** argv);
 int cmdSolve(int argc, char** argv);
 int cmdNavigate(int argc, char** argv);
+int cmdPaintTerrain(int argc, char** argv);
 
 // Draws `bench --plot` (writeBenchPlot in replan-cli-render). Null in
 // replan-cli: a bench with --plot is then handed over to replan-cli-render

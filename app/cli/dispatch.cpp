@@ -16,19 +16,23 @@ namespace {
 
 void usage(std::ostream& out, std::span<const Command> commands) {
   out << "usage: replan-cli <command> [options]   (replan-cli <command> --help for details)\n\ncommands:\n";
-  for (const Command& c : commands) out << "  " << c.name << std::string(10 - std::strlen(c.name), ' ') << c.summary << "\n";
+  for (const Command& c : commands) {
+    const size_t length = std::strlen(c.name);
+    out << "  " << c.name << std::string(length < 10 ? 10 - length : 2, ' ') << c.summary << "\n";
+  }
   out << "\n" << kExitCodes << "\n";
 }
 
 }  // namespace
 
-std::array<Command, 5> commandTable(int (*bench)(int, char**), int (*render)(int, char**)) {
+std::array<Command, 6> commandTable(int (*bench)(int, char**), int (*render)(int, char**)) {
   return {{
       {"planners", "list planner ids, one per line", cmdPlanners},
       {"solve", "solve every query of a MovingAI .scen file, TSV on stdout", cmdSolve},
       {"navigate", "dynamic navigation in an unknown (or known) world: one query or a whole .scen file", cmdNavigate},
       {"bench", "the paper's study: time, expansions, trajectory cost per planner and size", bench},
       {"render", "export PNG frames of a run (headless, OSMesa)", render},
+      {"paint-terrain", "paint a map's free cells with seeded blobs of terrain costs: .map + .costs", cmdPaintTerrain},
   }};
 }
 

@@ -16,7 +16,7 @@ struct Command {
 
 // Every command in the order --help lists them. Only `bench` and `render`
 // differ between the two executables (drawing or handing over).
-std::array<Command, 5> commandTable(int (*bench)(int, char**), int (*render)(int, char**));
+std::array<Command, 6> commandTable(int (*bench)(int, char**), int (*render)(int, char**));
 
 // Ignores SIGPIPE and runs the command argv[1] names; returns the exit code.
 int runMain(int argc, char** argv, std::span<const Command> commands);

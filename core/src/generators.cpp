@@ -210,6 +210,14 @@ size_t paintTerrainBlobs(Grid& g, uint64_t seed, const TerrainBlobOptions& o) {
   return painted;
 }
 
+TerrainCosts defaultTerrainPalette() {
+  TerrainCosts palette;
+  for (const auto& [letter, cost] : {std::pair{'.', 1}, std::pair{'g', 2}, std::pair{'s', 3}, std::pair{'m', 4},
+                                     std::pair{'f', 5}, std::pair{'r', 6}, std::pair{'w', 7}, std::pair{'@', 0}})
+    palette.set(letter, static_cast<uint8_t>(cost));
+  return palette;
+}
+
 std::string_view generatorName(GeneratorKind k) {
   switch (k) {
     case GeneratorKind::Empty: return "empty";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "replan/grid.h"
+#include "replan/terrain_costs.h"
 
 namespace replan {
 
@@ -62,6 +63,12 @@ struct TerrainBlobOptions {
 // Returns how many cells of cost 1 it painted. std::invalid_argument for a
 // cost below 2, no costs, a coverage outside [0,1] or bad radii.
 size_t paintTerrainBlobs(Grid& grid, uint64_t seed, const TerrainBlobOptions& options = {});
+
+// The letters `replan-cli paint-terrain` writes: ". 1" plain, "g 2" grass,
+// "s 3" sand, "m 4" mud, "f 5" forest, "r 6" rubble, "w 7" shallow water,
+// "@ 0" wall. Lower case, so no letter is one of MovingAI's (`.` `G` free,
+// `@ O T S W` blocked) with another meaning.
+TerrainCosts defaultTerrainPalette();
 
 // One table of generators for the GUI and the CLI.
 enum class GeneratorKind : uint8_t { Empty, Random, RecursiveDivision, DepthFirst, Rooms };
