@@ -30,7 +30,9 @@ int cmdSolve(int argc, char** argv) {
       "spent its work bound --max-expansions and gave up), micros is the wall time of that one search\n"
       "(reset + run; anytime planners also every improving search, unless --first). Dynamic planners do one\n"
       "static search each. With --costs the map's letters take the file's costs (a letter it does not give is an\n"
-      "error) and cost is the weighted length; a planner without the terrain capability is exit 2.");
+      "error) and cost is the weighted length; a planner without the terrain capability is exit 2.\n"
+      "Last, on stderr: the number of queries, the expansions of all of them and the rate, expansions per\n"
+      "second of search time (the sum of the micros column, measured in nanoseconds).");
   return runCommand(args, argc, argv, [&] {
     const PlannerInfo& info = plannerById(args.str("planner"));
     const Connectivity connectivity = connectivityOf(args);
@@ -45,6 +47,8 @@ int cmdSolve(int argc, char** argv) {
 
     std::unique_ptr<Planner> planner = info.make();
     print("id\tplanner\texpanded\tgenerated\tcost\tmicros\n");
+    uint64_t totalExpanded = 0;
+    std::chrono::steady_clock::duration searching{};
     for (size_t i = 0; i < entries.size(); ++i) {
       const Problem problem{&grid, entries[i].start, entries[i].goal, options};
       const auto t0 = std::chrono::steady_clock::now();
@@ -56,12 +60,18 @@ int cmdSolve(int argc, char** argv) {
       }
       const auto t1 = std::chrono::steady_clock::now();
       const long long micros = std::chrono::duration_cast<std::chrono::microseconds>(t1 - t0).count();
+      searching += t1 - t0;
+      totalExpanded += planner->stats().expanded;
       char cost[64] = "inf";  // also for Status::WorkBound
       if (status == Status::Found) std::snprintf(cost, sizeof cost, "%.6f", planner->pathCost());
       print("%zu\t%s\t%llu\t%llu\t%s\t%lld\n", i, info.id.c_str(),
                   static_cast<unsigned long long>(planner->stats().expanded),
                   static_cast<unsigned long long>(planner->stats().generated), cost, micros);
     }
+    const double seconds = std::chrono::duration<double>(searching).count();
+    std::fprintf(stderr, "replan-cli solve: %zu queries, %llu expansions in %.3f s of search = %.2f M expansions/s\n",
+                 entries.size(), static_cast<unsigned long long>(totalExpanded), seconds,
+                 seconds > 0 ? static_cast<double>(totalExpanded) / seconds * 1e-6 : 0.0);
     return 0;
   });
 }
