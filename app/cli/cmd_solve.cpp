@@ -1,4 +1,6 @@
 // replan-cli solve: every query of a MovingAI .scen file with one planner.
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +14,17 @@
 #include "replan/registry.h"
 
 namespace replan::cli {
+
+namespace {
+
+// CPU time of this thread: on a shared machine wall time mostly measures the others.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+}  // namespace
 
 int cmdSolve(int argc, char** argv) {
   Args args("solve", "Solves every query of a MovingAI .scen file with one planner on the fully known map.");
@@ -32,7 +45,8 @@ int cmdSolve(int argc, char** argv) {
       "static search each. With --costs the map's letters take the file's costs (a letter it does not give is an\n"
       "error) and cost is the weighted length; a planner without the terrain capability is exit 2.\n"
       "Last, on stderr: the number of queries, the expansions of all of them and the rate, expansions per\n"
-      "second of search time (the sum of the micros column, measured in nanoseconds).");
+      "second of the searches' CPU time (reset + run, as micros; on a shared machine wall time mostly measures\n"
+      "the other processes), and the same on wall time (the sum of the micros column).");
   return runCommand(args, argc, argv, [&] {
     const PlannerInfo& info = plannerById(args.str("planner"));
     const Connectivity connectivity = connectivityOf(args);
@@ -49,8 +63,10 @@ int cmdSolve(int argc, char** argv) {
     print("id\tplanner\texpanded\tgenerated\tcost\tmicros\n");
     uint64_t totalExpanded = 0;
     std::chrono::steady_clock::duration searching{};
+    double cpuSeconds = 0;
     for (size_t i = 0; i < entries.size(); ++i) {
       const Problem problem{&grid, entries[i].start, entries[i].goal, options};
+      const double cpu0 = threadCpuSeconds();
       const auto t0 = std::chrono::steady_clock::now();
       planner->reset(problem);
       Status status = planner->run();
@@ -61,6 +77,7 @@ int cmdSolve(int argc, char** argv) {
       const auto t1 = std::chrono::steady_clock::now();
       const long long micros = std::chrono::duration_cast<std::chrono::microseconds>(t1 - t0).count();
       searching += t1 - t0;
+      cpuSeconds += threadCpuSeconds() - cpu0;
       totalExpanded += planner->stats().expanded;
       char cost[64] = "inf";  // also for Status::WorkBound
       if (status == Status::Found) std::snprintf(cost, sizeof cost, "%.6f", planner->pathCost());
@@ -69,9 +86,12 @@ int cmdSolve(int argc, char** argv) {
                   static_cast<unsigned long long>(planner->stats().generated), cost, micros);
     }
     const double seconds = std::chrono::duration<double>(searching).count();
-    std::fprintf(stderr, "replan-cli solve: %zu queries, %llu expansions in %.3f s of search = %.2f M expansions/s\n",
-                 entries.size(), static_cast<unsigned long long>(totalExpanded), seconds,
-                 seconds > 0 ? static_cast<double>(totalExpanded) / seconds * 1e-6 : 0.0);
+    auto rate = [&](double s) { return s > 0 ? static_cast<double>(totalExpanded) / s * 1e-6 : 0.0; };
+    std::fprintf(stderr,
+                 "replan-cli solve: %zu queries, %llu expansions in %.3f s CPU of search = %.2f M expansions/s "
+                 "(wall %.3f s = %.2f M/s)\n",
+                 entries.size(), static_cast<unsigned long long>(totalExpanded), cpuSeconds, rate(cpuSeconds), seconds,
+                 rate(seconds));
     return 0;
   });
 }

@@ -88,9 +88,16 @@ void Grid::setCost(Cell c, uint8_t cost) {
 
 int Grid::minCost() const {
   if (unitCosts()) return 1;
+  // In blocks, stopping at the first block with a cost-1 cell: searches ask
+  // for it on every reset, and nearly every terrain map has plain cells.
+  constexpr size_t kBlock = 1024;
   int lowest = 256;
-  for (uint8_t k : cost_)
-    if (k != 0 && k < lowest) lowest = k;
+  for (size_t b = 0; b < cost_.size() && lowest > 1; b += kBlock) {
+    const size_t end = std::min(cost_.size(), b + kBlock);
+    uint8_t m = 255;
+    for (size_t i = b; i < end; ++i) m = std::min(m, static_cast<uint8_t>(cost_[i] - 1));  // blocked 0 wraps to 255
+    lowest = std::min(lowest, int{m} + 1);
+  }
   return lowest;  // some cell costs > 1, so one is free
 }
 
