@@ -28,8 +28,11 @@ const MapWithQueries& loaded(const std::string& name) {
   static std::map<std::string, MapWithQueries> cache;
   auto it = cache.find(name);
   if (it == cache.end()) {
-    Grid g = loadMap(kAssets + "/maps/" + name + ".map");
-    auto q = loadScenario(kAssets + "/maps/" + name + ".map.scen", &g);
+    // "NAME-terrain": the painted map with its costs file, NAME's queries.
+    const std::string base = name.substr(0, name.find("-terrain"));
+    Grid g = base == name ? loadMap(kAssets + "/maps/" + name + ".map")
+                          : loadMap(kAssets + "/maps/" + name + ".map", kAssets + "/maps/" + name + ".costs");
+    auto q = loadScenario(kAssets + "/maps/" + base + ".map.scen", &g);
     it = cache.emplace(name, MapWithQueries{std::move(g), std::move(q)}).first;
   }
   return it->second;
@@ -115,6 +118,10 @@ void parseMap(benchmark::State& state) {
 
 BENCHMARK_CAPTURE(staticSearch, astar_den520d, "astar", "den520d")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(staticSearch, astar_brc202d, "astar", "brc202d")->Unit(benchmark::kMicrosecond);
+// Weighted A* on the painted maps (replan-cli paint-terrain --seed 1, assets/maps/*-terrain.*).
+BENCHMARK_CAPTURE(staticSearch, astar_terrain_den520d, "astar", "den520d-terrain")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(staticSearch, astar_terrain_brc202d, "astar", "brc202d-terrain")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(staticSearch, astar_terrain_ost003d, "astar", "ost003d-terrain")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(staticSearch, dijkstra_den520d, "dijkstra", "den520d")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(staticSearch, dstar_lite_den520d, "dstar-lite", "den520d")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(navigation, forward_astar_100, "forward-astar", 100, Connectivity::Four)->Unit(benchmark::kMillisecond);

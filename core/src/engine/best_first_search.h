@@ -471,6 +471,8 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
     const unsigned legal = legalMoves(p);
     const FixedCost g0 = n.g;
     const uint32_t tag = sidTag_;
+    std::array<FixedCost, 8> terrainCost;
+    if constexpr (W) terrainCost = terrainMoveCosts(p);
     for (unsigned k = 0; k < grid_.dirCount; ++k) {
       // A stack pops the last push first: push in reverse so the first
       // neighbour in SearchOptions::order is explored first.
@@ -489,7 +491,7 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
         if (!fresh & ((meta & kClosed) != 0)) continue;
       }
       FixedCost ng;
-      if constexpr (W) ng = g0 + grid_.terrainMoveCost(p, d);
+      if constexpr (W) ng = g0 + terrainCost[d];
       else ng = g0 + cost_[d];
       if (ng >= (fresh ? kFixedInf : m.g)) continue;
       m.g = ng;
@@ -568,8 +570,36 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
     if constexpr (Policy::kLearned) {
       if (learnedStamp_[static_cast<size_t>(p)] == learnEpoch_) return learned_[static_cast<size_t>(p)];
     }
-    if constexpr (W) return terrainHeuristic<H>(x - goalX_, y - goalY_) * grid_.minCost;
-    else return fixedHeuristic<H>(x - goalX_, y - goalY_);
+    if constexpr (W) {
+      if constexpr (H == Heuristic::Octile) {  // terrainHeuristic<Octile> * minCost, with the products per search
+        const int dx = std::abs(x - goalX_), dy = std::abs(y - goalY_);
+        const int lo = dx < dy ? dx : dy, hi = dx < dy ? dy : dx;
+        return FixedCost{hi - lo} * terrainHStraight_ + FixedCost{lo} * terrainHDiagonal_;
+      }
+      return terrainHeuristic<H>(x - goalX_, y - goalY_) * grid_.minCost;
+    } else {
+      return fixedHeuristic<H>(x - goalX_, y - goalY_);
+    }
+  }
+
+  // The costs of the 8 moves out of p on a weighted grid (PaddedGrid::terrainMoveCost),
+  // from its 3x3 neighbourhood read once: a diagonal's two side cells are the
+  // neighbours of the cardinal moves. Entries of illegal moves are garbage.
+  std::array<FixedCost, 8> terrainMoveCosts(int32_t p) const {
+    const uint8_t* w = grid_.weight.data() + p;
+    const std::array<int32_t, 8>& o = grid_.offset;
+    const int c = w[0], up = w[o[0]], left = w[o[1]], down = w[o[2]], right = w[o[3]];
+    static_assert(kDirDx[4] == -1 && kDirDy[4] == -1 && kDirDx[5] == -1 && kDirDy[5] == 1 && kDirDx[6] == 1 &&
+                  kDirDy[6] == 1 && kDirDx[7] == 1 && kDirDy[7] == -1 && kDirDy[0] == -1 && kDirDx[1] == -1 &&
+                  kDirDy[2] == 1 && kDirDx[3] == 1);
+    return {FixedCost{c + up} * kTerrainHalf,
+            FixedCost{c + left} * kTerrainHalf,
+            FixedCost{c + down} * kTerrainHalf,
+            FixedCost{c + right} * kTerrainHalf,
+            FixedCost{c + w[o[4]] + left + up} * kTerrainDiagonalQuarter,
+            FixedCost{c + w[o[5]] + left + down} * kTerrainDiagonalQuarter,
+            FixedCost{c + w[o[6]] + right + down} * kTerrainDiagonalQuarter,
+            FixedCost{c + w[o[7]] + right + up} * kTerrainDiagonalQuarter};
   }
 
   int32_t toPadded(Cell c) const { return padded(c % grid_.width, c / grid_.width); }
@@ -629,6 +659,8 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
     weight_ = o.weight;
     largerG_ = o.tieBreak == TieBreak::LargerG;
     budget_ = Policy::kBudget && o.lookahead > 0 ? static_cast<uint64_t>(o.lookahead) : 0;
+    terrainHStraight_ = kStraight * grid_.minCost;
+    terrainHDiagonal_ = 4 * kTerrainDiagonalQuarter * grid_.minCost;
   }
 
   std::string_view id_;
@@ -652,6 +684,7 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
   Heuristic heuristic_ = Heuristic::Zero;
   double weight_ = 1.0;
   bool largerG_ = true;
+  FixedCost terrainHStraight_ = kStraight, terrainHDiagonal_ = 4 * kTerrainDiagonalQuarter;  // weighted octile h
   int32_t startP_ = -1, goalP_ = -1;
   int goalX_ = 0, goalY_ = 0;
   std::vector<Cell> path_;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 
 #include "engine/fixed_cost.h"
 #include "engine/prefault_allocator.h"
@@ -55,14 +56,27 @@ struct PaddedGrid {
     while ((1u << l) < static_cast<unsigned>(stride)) ++l;
     rowShift_ = 27 + l;
     rowMagic_ = ((uint64_t{1} << rowShift_) + static_cast<uint64_t>(stride) - 1) / static_cast<uint64_t>(stride);
-    free.assign(cells(), 0);
-    const uint8_t* src = g.blockedBits().data();
+    // Every byte is written once (border zeros, then the rows), without a
+    // clearing pass first: a search resets on every query, and this copy was
+    // a tenth of A*'s time on a 530x481 map.
+    const uint8_t* blockedBits = g.blockedBits().data();
+    weighted = !g.unitCosts();
+    minCost = g.minCost();
+    const uint8_t* costs = g.costs().data();
+    resizeWithBorder(free);
+    if (weighted) resizeWithBorder(weight);
+    else weight.clear();
     for (int y = 0; y < height; ++y) {
+      const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
       uint8_t* dst = free.data() + padded(0, y);
-      const uint8_t* row = src + static_cast<size_t>(y) * static_cast<size_t>(width);
-      for (int x = 0; x < width; ++x) dst[x] = row[x] == 0;
+      if (weighted) {
+        const uint8_t* src = costs + row;
+        std::copy(src, src + width, weight.data() + padded(0, y));
+        freeRow(src, dst, width, 0);
+      } else {
+        freeRow(blockedBits + row, dst, width, 1);
+      }
     }
-    buildWeights(g);
     return resized;
   }
 
@@ -74,7 +88,7 @@ struct PaddedGrid {
       weight.clear();
       return;
     }
-    weight.assign(cells(), 0);
+    resizeWithBorder(weight);
     const uint8_t* src = g.costs().data();
     for (int y = 0; y < height; ++y)
       std::copy(src + static_cast<size_t>(y) * static_cast<size_t>(width),
@@ -101,6 +115,34 @@ struct PaddedGrid {
   int columnOf(int32_t p) const { return p - rowOf(p) * stride; }
 
  private:
+  // dst[x] = 1 for a free cell of a row of costs (blockedByte 0: cost 0 is
+  // blocked) or of blocked bits (blockedByte 1), 8 bytes at a time (the
+  // compiler left the byte loop scalar).
+  static void freeRow(const uint8_t* src, uint8_t* dst, int n, uint8_t blockedByte) {
+    constexpr uint64_t kLow7 = 0x7F7F7F7F7F7F7F7Full, kOnes = 0x0101010101010101ull;
+    int x = 0;
+    for (; x + 8 <= n; x += 8) {
+      uint64_t v;
+      std::memcpy(&v, src + x, 8);
+      // Per byte: 1 if nonzero (costs), or 1 - bit (blocked bits are 0 or 1).
+      const uint64_t out = blockedByte == 0 ? ((((v & kLow7) + kLow7) | v) >> 7) & kOnes : v ^ kOnes;
+      std::memcpy(dst + x, &out, 8);
+    }
+    for (; x < n; ++x) dst[x] = blockedByte == 0 ? src[x] != 0 : src[x] == 0;
+  }
+
+  // Sized for the padded grid with the border cells 0; the inner cells are the caller's to write.
+  void resizeWithBorder(GridVector<uint8_t>& v) const {
+    v.resize(cells());
+    const size_t s = static_cast<size_t>(stride);
+    std::fill(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(s), uint8_t{0});
+    std::fill(v.end() - static_cast<std::ptrdiff_t>(s), v.end(), uint8_t{0});
+    for (int y = 0; y < height; ++y) {
+      v[static_cast<size_t>(padded(0, y)) - 1] = 0;
+      v[static_cast<size_t>(padded(width - 1, y)) + 1] = 0;
+    }
+  }
+
   uint64_t rowMagic_ = 1;
   unsigned rowShift_ = 0;
 };
