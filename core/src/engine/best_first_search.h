@@ -472,7 +472,16 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
     const FixedCost g0 = n.g;
     const uint32_t tag = sidTag_;
     std::array<FixedCost, 8> terrainCost;
-    if constexpr (W) terrainCost = terrainMoveCosts(p);
+    if constexpr (W) {
+      terrainCost = terrainMoveCosts(p);
+      // The loads of the neighbours' nodes miss the cache most of the time (a
+      // third of weighted A*'s time on a 530x481 map); the open list's next
+      // top is usually the next cell expanded, so its neighbourhood is
+      // fetched while this one is worked on.
+      if constexpr (!Policy::kFifo && !kLifo) {
+        if (!heap_.empty()) prefetchNeighbourhood(heap_.top().cell);
+      }
+    }
     for (unsigned k = 0; k < grid_.dirCount; ++k) {
       // A stack pops the last push first: push in reverse so the first
       // neighbour in SearchOptions::order is explored first.
@@ -579,6 +588,17 @@ class BestFirstPlanner : public SteppedPlanner<BestFirstPlanner<Policy>> {
       return terrainHeuristic<H>(x - goalX_, y - goalY_) * grid_.minCost;
     } else {
       return fixedHeuristic<H>(x - goalX_, y - goalY_);
+    }
+  }
+
+  // Asks the cache for the nodes and cell bytes around p.
+  void prefetchNeighbourhood(int32_t p) const {
+    const int32_t s = grid_.stride;
+    for (const int32_t row : {p - s, p, p + s}) {
+      __builtin_prefetch(nodes_.data() + row - 1, 1);
+      __builtin_prefetch(nodes_.data() + row + 1, 1);
+      __builtin_prefetch(grid_.free.data() + row - 1);
+      __builtin_prefetch(grid_.weight.data() + row - 1);
     }
   }
 
