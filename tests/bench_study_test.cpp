@@ -308,11 +308,15 @@ TEST_CASE("terrain study: reproducible, the cost changes happen during the runs,
     CHECK(a[i].result.cost == b[i].result.cost);
     CHECK(a[i].result.expanded == b[i].result.expanded);
     CHECK(a[i].costChangesApplied == b[i].costChangesApplied);
-    CHECK(a[i].costChangesApplied <= 6);
+    // Exactly the changes due by the run's last move were applied.
+    const StudyWorld w = makeStudyWorld(t, a[i].size, a[i].seedIndex);
+    uint64_t due = 0;
+    for (const WorldChange& c : w.costChanges) due += c.atMove <= a[i].result.moves;
+    CHECK(a[i].costChangesApplied == due);
     applied += a[i].costChangesApplied;
   }
-  // The changes are timed within the shortest path's length, which no run beats.
-  CHECK(applied == 6 * a.size());
+  // The changes are timed within the cheapest path's moves, which the runs rarely beat.
+  CHECK(applied * 10 >= 9 * 6 * a.size());
 }
 
 TEST_CASE("bench --terrain --cost-changes prints the three tables, terrain planners only; refusals are exit 2") {
