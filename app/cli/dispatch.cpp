@@ -16,13 +16,16 @@ namespace {
 
 void usage(std::ostream& out, std::span<const Command> commands) {
   out << "usage: replan-cli <command> [options]   (replan-cli <command> --help for details)\n\ncommands:\n";
-  for (const Command& c : commands) out << "  " << c.name << std::string(10 - std::strlen(c.name), ' ') << c.summary << "\n";
+  for (const Command& c : commands) {
+    const size_t length = std::strlen(c.name);
+    out << "  " << c.name << std::string(length < 10 ? 10 - length : 2, ' ') << c.summary << "\n";
+  }
   out << "\n" << kExitCodes << "\n";
 }
 
 }  // namespace
 
-std::array<Command, 6> commandTable(int (*bench)(int, char**), int (*render)(int, char**)) {
+std::array<Command, 7> commandTable(int (*bench)(int, char**), int (*render)(int, char**)) {
   return {{
       {"planners", "list planner ids, one per line", cmdPlanners},
       {"solve", "solve every query of a MovingAI .scen file, TSV on stdout", cmdSolve},
@@ -30,6 +33,7 @@ std::array<Command, 6> commandTable(int (*bench)(int, char**), int (*render)(int
       {"bench", "the paper's study: time, expansions, trajectory cost per planner and size", bench},
       {"render", "export PNG frames of a run (headless, OSMesa)", render},
       {"lesson", "check a .lesson file: its summary, and a dry run of every pane (--run)", cmdLesson},
+      {"paint-terrain", "paint a map's free cells with seeded blobs of terrain costs: .map + .costs", cmdPaintTerrain},
   }};
 }
 
