@@ -94,7 +94,7 @@ TEST_CASE("lesson: a complete inline lesson parses into map, panes, options and 
   CHECK(l.timeline[1].text == "look");
   CHECK(l.timeline[2].kind == LessonEvent::Kind::Change);
   REQUIRE(l.timeline[2].changes.size() == 2);
-  CHECK(l.timeline[2].changes[0] == WorldChange{2, {3, 1}, true, l.timeline[2].changes[0].line});
+  CHECK(l.timeline[2].changes[0] == WorldChange{2, {3, 1}, true, l.timeline[2].changes[0].line, {}});
   CHECK(l.timeline[2].changes[1].blocked == false);
   CHECK(l.timeline[3].kind == LessonEvent::Kind::Caption);
   CHECK(l.timeline[3].moment == LessonMoment::Step);

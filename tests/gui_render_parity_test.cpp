@@ -28,7 +28,7 @@ constexpr uint64_t kGoalMoveAt = 4;  // agent moves
 // A wall the agent cannot see from the start, a cell on its way blocked
 // after 2 moves and freed after 6, and a refused change (the goal).
 const std::vector<WorldChange> kChanges = {
-    {2, {9, 5}, true, 1}, {2, {9, 4}, true, 2}, {3, kGoal, true, 3}, {6, {9, 5}, false, 4}};
+    {2, {9, 5}, true, 1, {}}, {2, {9, 4}, true, 2, {}}, {3, kGoal, true, 3, {}}, {6, {9, 5}, false, 4, {}}};
 
 void wall(Grid& g) {
   for (int y = 2; y <= 8; ++y) g.setBlocked(Point{12, y}, true);

@@ -53,7 +53,7 @@ TEST_CASE("a step highlights the cells its events drew anew, each once, not the 
 
 TEST_CASE("a scripted change highlights its cell when it changes the world; a refused one is reported", "[render][session]") {
   const Grid g = corridor();
-  const std::vector<WorldChange> changes = {{1, {6, 0}, true, 1}, {1, {11, 1}, true, 2}, {1, {7, 0}, false, 3}};
+  const std::vector<WorldChange> changes = {{1, {6, 0}, true, 1, {}}, {1, {11, 1}, true, 2, {}}, {1, {7, 0}, false, 3, {}}};
   RunSession run(*findPlanner("dstar-lite"), g, {0, 1}, {11, 1}, {}, unknownWorld(), changes);
   while (run.navigator().moves() == 0) {
     run.clearUpdated();
@@ -91,7 +91,7 @@ TEST_CASE("counters stay cumulative over a goal move", "[render][session]") {
 TEST_CASE("every step size applies the script at the same moves: the same run", "[render][session]") {
   Grid g(16, 9, Connectivity::Eight);
   for (int y = 1; y < 8; ++y) g.setBlocked(Point{8, y}, true);
-  const std::vector<WorldChange> changes = {{2, {5, 4}, true, 1}, {3, {8, 1}, false, 2}, {5, {10, 6}, true, 3}};
+  const std::vector<WorldChange> changes = {{2, {5, 4}, true, 1, {}}, {3, {8, 1}, false, 2, {}}, {5, {10, 6}, true, 3, {}}};
   auto runWith = [&](StepSize size, bool hook) {
     auto run = std::make_unique<RunSession>(*findPlanner("dstar-lite"), g, Point{1, 4}, Point{14, 4}, SearchOptions{},
                                             unknownWorld(), changes);
