@@ -181,6 +181,7 @@ void GridRenderer::recolor(const GridScene& scene, const Theme& th, bool dim, bo
     anyFlags |= f;
     colors_[i] = table[blocked | known << 1 | static_cast<unsigned>(stateOf[f & kStateFlagMask]) << 2];
   }
+  if (!world.unitCosts()) recolorTerrain(scene, th, beliefBits != nullptr, sensedBits, flagBits);
   marked_.clear();
   if (anyFlags & kMarked)  // usually one cell (the meeting cell): found in a second pass, not in the loop above
     for (Cell c = 0; c < n; ++c)
@@ -188,6 +189,35 @@ void GridRenderer::recolor(const GridScene& scene, const Theme& th, bool dim, bo
   if (tintUpdated)
     for (Cell c : scene.updated)
       if (c >= 0 && c < n) colors_[static_cast<size_t>(c)] = mixColor(colors_[static_cast<size_t>(c)], th.updated, 0.6f);
+}
+
+// Weighted terrain: passable cells costing more than 1 that no search state
+// colours get the theme's terrain ramp over the grid's cost range (dimmed
+// like a free cell when the agent has not sensed it or believes another cost).
+void GridRenderer::recolorTerrain(const GridScene& scene, const Theme& th, bool useBelief, const uint8_t* sensedBits,
+                                  const uint8_t* flagBits) {
+  const Grid& world = *scene.world;
+  const std::vector<uint8_t>& costs = world.costs();
+  int lo = 256, hi = 0;
+  for (uint8_t k : costs)
+    if (k > 1) {
+      lo = std::min<int>(lo, k);
+      hi = std::max<int>(hi, k);
+    }
+  if (hi == 0) return;
+  ImU32 known[256], unknown[256];
+  for (int k = 2; k < 256; ++k) {
+    known[k] = terrainColor(th, k, lo, hi);
+    unknown[k] = mixColor(known[k], th.unknownFree, 0.6f);
+  }
+  const std::vector<uint8_t>* beliefCosts = useBelief ? &scene.belief->costs() : nullptr;
+  for (size_t i = 0; i < costs.size(); ++i) {
+    const uint8_t k = costs[i];
+    if (k <= 1) continue;
+    if (flagBits && kStateTable.of[flagBits[i] & kStateFlagMask] != kStateNone) continue;
+    const bool isKnown = (!sensedBits || sensedBits[i]) && (!beliefCosts || (*beliefCosts)[i] == k);
+    colors_[i] = isKnown ? known[k] : unknown[k];
+  }
 }
 
 // Sends colors_ to the texture: all of it for a new size, else only the band
@@ -255,7 +285,7 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
   const ColorKey key{scene.revision, scene.world, scene.belief, usePlanner ? scene.planner : nullptr,
                      w, h, dim, tintUpdated, th.freeCell, th.blockedCell, th.unknownFree, th.unknownBlocked,
                      th.open, th.closed, th.inconsistent, th.updated, th.openBackward, th.closedBackward,
-                     th.scanned, th.marked};
+                     th.scanned, th.marked, th.terrainLight, th.terrainMid, th.terrainHeavy};
   if (scene.revision == 0 || !(key == colorKey_) || colors_.size() != static_cast<size_t>(n)) {
     colorKey_ = key;
     recolor(scene, th, dim, beliefOk, mask, usePlanner, tintUpdated);
@@ -330,6 +360,8 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
         const CellView v = scene.planner->cellView(c);
         if (v.flags == 0 && !std::isfinite(v.g) && !std::isfinite(v.rhs)) continue;
         for (size_t r = 0; r < fields.size(); ++r) lines[r] = formatValue(cellValue(v, fields[r].value));
+        // On terrain the cell's shade varies: black or white numbers, whichever reads better on it.
+        const ImU32 textCol = world.cost(c) > 1 ? textColorOn(colors_[static_cast<size_t>(c)]) : th.cellText;
         const ImVec2 cmin = xf.cellMin({x, y});
         for (int r = 0; r < static_cast<int>(fields.size()); ++r) {
           const char* txt = lines[r].c_str();
@@ -363,7 +395,7 @@ void GridRenderer::drawGrid(ImDrawList* dl, const Rect& clipIn, const GridScene&
             }
           }
           const float cy = cmin.y + cs * (static_cast<float>(r) + 0.5f) / static_cast<float>(rows);
-          dl->AddText(f, size, snap({cmin.x + (cs - ts.x) * 0.5f, cy - ts.y * 0.5f}), th.cellText, txt);
+          dl->AddText(f, size, snap({cmin.x + (cs - ts.x) * 0.5f, cy - ts.y * 0.5f}), textCol, txt);
         }
       }
   }

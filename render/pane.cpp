@@ -1,5 +1,6 @@
 // A pane (title bar + grid), the legend, and a whole frame of panes.
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -106,6 +107,26 @@ void LegendKeys::add(const Planner* planner) {
   }
 }
 
+void LegendKeys::addTerrain(const Grid& grid, const TerrainCosts* letters) {
+  terrain.clear();
+  terrainLo = terrainHi = 0;
+  if (grid.unitCosts()) return;
+  std::array<bool, 256> present{};
+  for (uint8_t k : grid.costs()) present[k] = true;
+  TerrainCosts fallback;
+  if (!letters) {
+    fallback = lettersForGrid(grid);
+    letters = &fallback;
+  }
+  for (int k = 2; k < 256; ++k) {
+    if (!present[static_cast<size_t>(k)]) continue;
+    const char letter = letters->letterFor(k);
+    terrain.push_back({letter ? letter : '?', k});
+    if (!terrainLo) terrainLo = k;
+    terrainHi = k;
+  }
+}
+
 std::vector<LegendEntry> legendEntries(const Theme& th, const LegendKeys& keys) {
   using Kind = LegendEntry::Kind;
   std::vector<LegendEntry> entries = {
@@ -113,6 +134,14 @@ std::vector<LegendEntry> legendEntries(const Theme& th, const LegendKeys& keys) 
       {Kind::Fill, th.unknownFree, "not sensed"}, {Kind::Fill, th.open, keys.backward ? "forward open" : "open"},
       {Kind::Fill, th.closed, keys.backward ? "forward closed" : "closed"},
   };
+  if (!keys.terrain.empty()) {
+    // After "blocked": the terrain letters with their costs, "terrain: g 2  s 3 ...".
+    std::vector<LegendEntry> t = {{Kind::Text, th.text, "terrain:"}};
+    for (const LegendKeys::TerrainKey& k : keys.terrain)
+      t.push_back({Kind::Fill, terrainColor(th, k.cost, keys.terrainLo, keys.terrainHi),
+                   std::string(1, k.letter) + " " + std::to_string(k.cost)});
+    entries.insert(entries.begin() + 2, t.begin(), t.end());
+  }
   if (keys.backward) {
     entries.push_back({Kind::Fill, th.openBackward, "backward open"});
     entries.push_back({Kind::Fill, th.closedBackward, "backward closed"});
@@ -195,6 +224,11 @@ std::vector<PaneResult> drawFrame(ImDrawList* dl, const Rect& area, std::span<co
   LegendKeys keys;
   for (const PaneInput& p : panes)
     if (p.scene) keys.add(p.scene->planner);
+  for (const PaneInput& p : panes)
+    if (p.scene && p.scene->world && !p.scene->world->unitCosts()) {
+      keys.addTerrain(*p.scene->world, p.scene->terrainLetters);
+      break;
+    }
   Rect panesArea = area;
   if (legend) {
     const ImVec2 ls = drawLegend(nullptr, area.min, area.width(), st, keys);

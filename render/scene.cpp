@@ -52,6 +52,12 @@ std::string describeCell(const GridScene& scene, Point p) {
   const bool useMask = scene.sensedMask.size() == static_cast<size_t>(scene.world->cellCount());
   const bool sensed = !useMask || scene.sensedMask[static_cast<size_t>(c)] != 0;
   s += scene.world->blocked(c) ? " blocked" : " free";
+  if (!scene.world->blocked(c) && !scene.world->unitCosts()) {
+    const int k = scene.world->cost(c);
+    const char letter = scene.terrainLetters ? scene.terrainLetters->letterFor(k) : lettersForGrid(*scene.world).letterFor(k);
+    s += " cost=" + std::to_string(k);
+    if (letter) s += std::string(" '") + letter + "'";
+  }
   if (!sensed) s += " (not sensed)";
   else if (scene.belief && scene.belief->inBounds(p) && scene.belief->blocked(c) != scene.world->blocked(c))
     s += scene.belief->blocked(c) ? " (agent believes blocked)" : " (agent believes free)";

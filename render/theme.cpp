@@ -1,5 +1,7 @@
 #include "replan/render/theme.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace replan::render {
@@ -53,6 +55,9 @@ Theme Theme::dark() {
   t.cellText = IM_COL32(0xFF, 0xFF, 0xFF, 0xFF);
   t.cellTextBg = IM_COL32(0x00, 0x00, 0x00, 0x60);
   t.legendBg = IM_COL32(0x24, 0x26, 0x2B, 0xFF);
+  t.terrainLight = IM_COL32(0x55, 0x50, 0x3C, 0xFF);
+  t.terrainMid = IM_COL32(0x6E, 0x64, 0x44, 0xFF);
+  t.terrainHeavy = IM_COL32(0x8A, 0x79, 0x4C, 0xFF);
   return t;
 }
 
@@ -84,7 +89,26 @@ Theme Theme::light() {
   t.cellText = IM_COL32(0x00, 0x00, 0x00, 0xFF);
   t.cellTextBg = IM_COL32(0xFF, 0xFF, 0xFF, 0x80);
   t.legendBg = IM_COL32(0xF2, 0xF2, 0xF2, 0xFF);
+  t.terrainLight = IM_COL32(0xEE, 0xE6, 0xCC, 0xFF);
+  t.terrainMid = IM_COL32(0xD6, 0xC8, 0xA0, 0xFF);
+  t.terrainHeavy = IM_COL32(0xB8, 0xA4, 0x6E, 0xFF);
   return t;
+}
+
+ImU32 terrainColor(const Theme& th, int cost, int lo, int hi) {
+  if (cost <= 1) return th.freeCell;
+  const float t = hi > lo ? std::clamp(static_cast<float>(cost - lo) / static_cast<float>(hi - lo), 0.0f, 1.0f) : 0.0f;
+  return t < 0.5f ? mix(th.terrainLight, th.terrainMid, t * 2.0f) : mix(th.terrainMid, th.terrainHeavy, t * 2.0f - 1.0f);
+}
+
+ImU32 textColorOn(ImU32 bg) {
+  auto lin = [&](int shift) {
+    const float c = static_cast<float>((bg >> shift) & 0xFF) / 255.0f;
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+  };
+  const float l = 0.2126f * lin(IM_COL32_R_SHIFT) + 0.7152f * lin(IM_COL32_G_SHIFT) + 0.0722f * lin(IM_COL32_B_SHIFT);
+  // Contrast with white (1.05 / (l + 0.05)) against black ((l + 0.05) / 0.05): equal at l ~ 0.18.
+  return l > 0.179f ? IM_COL32(0x00, 0x00, 0x00, 0xFF) : IM_COL32(0xFF, 0xFF, 0xFF, 0xFF);
 }
 
 std::optional<Theme> themeByName(std::string_view name) {

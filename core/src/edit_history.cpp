@@ -50,9 +50,9 @@ std::vector<Cell> applyEdit(const Edit& e, EditSide side, Grid& grid) {
   }
   for (const CellChange& ch : e.cells) {
     if (ch.cell < 0 || ch.cell >= grid.cellCount()) continue;
-    const bool want = after ? ch.after : ch.before;
-    if (grid.blocked(ch.cell) != want) {
-      grid.setBlocked(ch.cell, want);
+    const uint8_t want = after ? ch.costAfter : ch.costBefore;
+    if (grid.cost(ch.cell) != want) {
+      grid.setCost(ch.cell, want);
       changed.push_back(ch.cell);
     }
   }
@@ -65,14 +65,17 @@ void EditHistory::begin(std::string label) {
   strokeIndex_.clear();
 }
 
-void EditHistory::record(Cell c, bool before, bool after) {
+void EditHistory::record(Cell c, bool before, bool after) { recordCost(c, before ? 0 : 1, after ? 0 : 1); }
+
+void EditHistory::recordCost(Cell c, uint8_t before, uint8_t after) {
   if (!stroke_) return;
   const auto [at, fresh] = strokeIndex_.try_emplace(c, stroke_->cells.size());
   if (!fresh) {
-    stroke_->cells[at->second].after = after;
+    stroke_->cells[at->second].after = after == 0;
+    stroke_->cells[at->second].costAfter = after;
     return;
   }
-  stroke_->cells.push_back({c, before, after});
+  stroke_->cells.push_back({c, before == 0, after == 0, before, after});
 }
 
 bool EditHistory::commit() {
@@ -81,7 +84,7 @@ bool EditHistory::commit() {
   stroke_.reset();
   strokeIndex_.clear();
   e.cells.shrink_to_fit();
-  std::erase_if(e.cells, [](const CellChange& ch) { return ch.before == ch.after; });
+  std::erase_if(e.cells, [](const CellChange& ch) { return ch.costBefore == ch.costAfter; });
   if (e.empty()) return false;
   push(std::move(e));
   return true;

@@ -108,4 +108,12 @@ TerrainCosts lettersForGrid(const Grid& grid, const TerrainCosts& known) {
   return out;
 }
 
+TerrainCosts defaultTerrainPalette() {
+  TerrainCosts p;
+  p.set('.', 1);
+  const char letters[] = "gsfhmr";
+  for (int i = 0; i < 6; ++i) p.set(letters[i], static_cast<uint8_t>(2 + i));
+  return p;
+}
+
 }  // namespace replan

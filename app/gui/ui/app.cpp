@@ -27,6 +27,13 @@ constexpr size_t kMaxMessages = 500;
 std::string pointText(Point p) { return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; }
 }  // namespace
 
+std::string plannersOnTerrainText() {
+  std::string ids;
+  for (const PlannerInfo& info : plannerRegistry())
+    if (info.runsOnTerrain()) ids += (ids.empty() ? "" : ", ") + info.id;
+  return "planners that do: " + ids;
+}
+
 App::App(AppOptions options) : options_(std::move(options)) {
   configDir_ = options_.configDir.empty() ? defaultConfigDir() : options_.configDir;
   std::string settingsProblem;
@@ -79,9 +86,18 @@ bool App::allDone() const {
 }
 
 void App::startRuns() {
-  for (auto& p : panes_)
+  for (auto& p : panes_) {
+    const PlannerInfo* info = p->run.info();
+    if (!doc_.grid.unitCosts() && info && !info->runsOnTerrain()) {
+      // As the CLI refuses --costs for it: its costs would be wrong on this grid.
+      p->run.stop();
+      setMessage("cannot start " + info->name + ": it does not plan on weighted terrain (" + plannersOnTerrainText() +
+                 ")");
+      continue;
+    }
     if (!p->run.start(doc_.grid, doc_.start, doc_.goal))
       setMessage("cannot start " + p->run.displayName() + ": " + p->run.error());
+  }
   summaryShownForRun_ = false;
   showSummary_ = false;
   stepCredit_ = 0.0;
@@ -194,31 +210,44 @@ bool App::canBlock(Point p) const {
   return std::none_of(panes_.begin(), panes_.end(), [&](const auto& pane) { return pane->run.wouldRefuse(p); });
 }
 
-void App::setCell(Point p, bool blocked) {
-  if (!doc_.grid.inBounds(p) || doc_.grid.blocked(p) == blocked) return;
-  if (blocked && !canBlock(p)) return;
+std::string App::terrainRefusal() const {
+  for (const auto& pane : panes_) {
+    const PlannerInfo* info = pane->run.info();
+    if (pane->run.active() && info && !info->runsOnTerrain())
+      return "terrain not painted: " + info->name + " does not plan on weighted terrain (reset the run or pick a planner that does)";
+  }
+  return "";
+}
+
+void App::setCell(Point p, uint8_t cost) {
+  if (!doc_.grid.inBounds(p) || doc_.grid.cost(p) == cost) return;
+  if (cost == 0 && !canBlock(p)) return;
+  if (cost > 1 && !terrainRefusal().empty()) {
+    strokeRefused_ = true;
+    return;
+  }
   const Cell c = doc_.grid.index(p);
-  doc_.history.record(c, !blocked, blocked);
-  doc_.grid.setBlocked(c, blocked);
-  for (auto& pane : panes_) pane->run.setTrueCell(p, blocked);
+  doc_.history.recordCost(c, doc_.grid.cost(c), cost);
+  doc_.grid.setCost(c, cost);
+  for (auto& pane : panes_) pane->run.setTrueCost(p, cost);
   markEdited();
 }
 
-void App::paintBrush(Point center, bool blocked) {
+void App::paintBrush(Point center, uint8_t cost) {
   const int b = std::max(1, settings_.brush);
   const int x0 = center.x - (b - 1) / 2, y0 = center.y - (b - 1) / 2;
   for (int y = y0; y < y0 + b; ++y)
-    for (int x = x0; x < x0 + b; ++x) setCell({x, y}, blocked);
+    for (int x = x0; x < x0 + b; ++x) setCell({x, y}, cost);
 }
 
-void App::paintLine(Point from, Point to, bool blocked) {
+void App::paintLine(Point from, Point to, uint8_t cost) {
   // Bresenham, so a fast drag leaves no gaps.
   int x = from.x, y = from.y;
   const int dx = std::abs(to.x - x), dy = -std::abs(to.y - y);
   const int sx = x < to.x ? 1 : -1, sy = y < to.y ? 1 : -1;
   int err = dx + dy;
   for (;;) {
-    paintBrush({x, y}, blocked);
+    paintBrush({x, y}, cost);
     if (x == to.x && y == to.y) break;
     const int e2 = 2 * err;
     if (e2 >= dy) { err += dy; x += sx; }
@@ -228,17 +257,48 @@ void App::paintLine(Point from, Point to, bool blocked) {
 
 void App::endStroke() {
   const bool erase = drag_ == Drag::Erase;
+  const bool refused = std::exchange(strokeRefused_, false);
   if (!doc_.history.inStroke()) return;
-  if (!doc_.history.commit()) return;
+  if (!doc_.history.commit()) {
+    if (refused) setMessage(terrainRefusal());
+    return;
+  }
   noteDroppedHistory();
   const size_t n = doc_.history.peekUndo()->cells.size();
   std::string line = std::string(erase ? "erased " : "painted ") + std::to_string(n) + (n == 1 ? " cell" : " cells");
+  if (!erase && strokeCost_ > 1) {
+    const char letter = doc_.costs.letterFor(strokeCost_);
+    line += " with terrain " + (letter ? std::string("'") + letter + "' " : std::string()) + "(cost " +
+            std::to_string(strokeCost_) + ")";
+  }
   if (anyActive()) {
     const bool known = panes_[0]->run.config().knownWorld;
     line += known ? ": the planner is told at once" : ": the agent notices when it senses them";
   }
   noteAll(line);
   setMessage(line);
+}
+
+bool App::setTerrainLetter(char letter) {
+  const int cost = doc_.costs.costOf(letter);
+  if (cost == TerrainCosts::kNone || cost == 0) {
+    setMessage(std::string("terrain brush: '") + letter + "' is not a passable letter of the costs table");
+    return false;
+  }
+  terrainLetter_ = letter;
+  tool_ = Tool::Terrain;
+  setMessage(std::string("terrain brush: '") + letter + "' cost " + std::to_string(cost));
+  return true;
+}
+
+void App::cycleTerrainLetter() {
+  std::string passable;
+  for (char l : doc_.costs.letters())
+    if (doc_.costs.costOf(l) > 0) passable += l;
+  if (passable.empty()) return;
+  const size_t at = passable.find(terrainLetter_);
+  if (tool_ != Tool::Terrain && at != std::string::npos) setTerrainLetter(terrainLetter_);
+  else setTerrainLetter(passable[at == std::string::npos ? 0 : (at + 1) % passable.size()]);
 }
 
 void App::moveEndpoint(bool isStart, Point to) {
@@ -295,15 +355,15 @@ void App::applyHistory(const Edit& e, EditSide side) {
   }
   size_t skipped = 0;
   for (const CellChange& ch : e.cells) {
-    const bool want = after ? ch.after : ch.before;
+    const uint8_t want = after ? ch.costAfter : ch.costBefore;
     const Point p = doc_.grid.point(ch.cell);
-    if (want && !canBlock(p)) {
+    if (want == 0 && !canBlock(p)) {
       ++skipped;
       continue;
     }
-    if (doc_.grid.blocked(ch.cell) == want) continue;
-    doc_.grid.setBlocked(ch.cell, want);
-    for (auto& pane : panes_) pane->run.setTrueCell(p, want);
+    if (doc_.grid.cost(ch.cell) == want) continue;
+    doc_.grid.setCost(ch.cell, want);
+    for (auto& pane : panes_) pane->run.setTrueCost(p, want);
   }
   bool endpointMoved = false;
   if (const auto& s = after ? e.startAfter : e.startBefore; s && doc_.grid.passable(s->x, s->y)) {
@@ -488,6 +548,7 @@ render::GridScene App::sceneFor(const Pane& p) const {
   render::GridScene s;
   const Navigator* nav = p.run.navigator();
   s.title = p.run.displayName();
+  s.terrainLetters = &doc_.costs;
   if (nav) {
     s.world = &nav->trueWorld();
     s.belief = &nav->belief();

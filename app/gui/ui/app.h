@@ -45,7 +45,7 @@ struct AppMessage {
 // The answers of the "unsaved changes" prompt (before quitting or opening another map).
 enum class UnsavedAnswer : uint8_t { Save, Discard, Cancel };
 
-enum class Tool : uint8_t { Wall, Erase };
+enum class Tool : uint8_t { Wall, Erase, Terrain };
 
 // 1 to 4 pane rectangles in `area`, as columns x rows chosen so a gridW x gridH
 // map gets the largest cells (two wide maps stack, two tall ones sit side by side).
@@ -55,6 +55,8 @@ std::vector<render::Rect> layoutPanesFor(const render::Rect& area, int count, in
 // The registry's planners as the planner menu lists them: classic first, then
 // dynamic, registry order within each group. The PageUp/PageDown keys cycle in it.
 std::vector<const PlannerInfo*> plannersInMenuOrder();
+// "planners that do: astar, dijkstra, ..." (those that run on weighted terrain), for refusals.
+std::string plannersOnTerrainText();
 
 class App {
  public:
@@ -108,6 +110,26 @@ class App {
   void scaleSpeed(float factor);
   void setGranularity(Granularity g) { granularity_ = g; }
   void setTool(Tool t) { tool_ = t; }
+  Tool tool() const { return tool_; }
+  // The terrain brush: paints `letter` of the document's costs table with its
+  // cost (selects the Terrain tool). False (a message) for a letter the table
+  // does not give or gives cost 0.
+  bool setTerrainLetter(char letter);
+  char terrainLetter() const { return terrainLetter_; }
+  // The H key: the Terrain tool, or with it already chosen the next letter of the table.
+  void cycleTerrainLetter();
+  // --- terrain costs (app_terrain.cpp) ------------------------------------------
+  // Reads a costs file for the current map: an unchanged map with a file is
+  // read again with it (its letters take the file's costs); an untitled or
+  // edited one keeps its cells, each cost following its letter to the file's
+  // cost. The map remembers the file and saves to it. False + message
+  // ("file:line: ...") on failure, nothing changed.
+  bool loadCostsFile(const std::string& path);
+  // Sets (or adds) a letter's cost in the table; the cells drawn with that
+  // letter take the new cost (undoable). False + message when refused.
+  bool setLetterCost(char letter, int cost);
+  void showTerrainWindow(bool on) { showTerrain_ = on; }
+  bool terrainWindowVisible() const { return showTerrain_; }
   void setBrush(int size);
   // 1 = single planner; 2..4 = compare mode with that many panes.
   void setPaneCount(int n);
@@ -198,9 +220,11 @@ class App {
   void advance(int steps, bool narrate);
   double stepBudgetMillis() const;
   bool canBlock(Point p) const;
-  void setCell(Point p, bool blocked);
-  void paintBrush(Point center, bool blocked);
-  void paintLine(Point from, Point to, bool blocked);
+  // Why a cost above 1 cannot be painted now ("" = it can): a run whose planner ignores terrain.
+  std::string terrainRefusal() const;
+  void setCell(Point p, uint8_t cost);
+  void paintBrush(Point center, uint8_t cost);
+  void paintLine(Point from, Point to, uint8_t cost);
   void endStroke();
   void moveEndpoint(bool isStart, Point to);
   // Tells the active runs that doc_'s start and/or goal moved (mid-run).
@@ -239,6 +263,11 @@ class App {
   void drawFilePrompts();
   std::string settingsPath() const;
   std::string autosavePath() const;
+
+  // app_terrain.cpp
+  void drawTerrainWindow();
+  // Every cell whose cost has a letter in doc_.costs takes that letter's cost in `to` (when it has it).
+  Grid remapTerrain(const Grid& g, const TerrainCosts& to) const;
 
   // app_view.cpp: the grid window
   void drawGridWindow(const render::Rect& area);
@@ -283,6 +312,13 @@ class App {
   double uiMillis_ = 0.0;  // smoothed non-stepping part of frame()
   Granularity granularity_ = Granularity::Expansion;
   Tool tool_ = Tool::Wall;
+  char terrainLetter_ = 'g';
+  uint8_t strokeCost_ = 0;         // what the stroke being dragged paints (0 = wall)
+  bool strokeRefused_ = false;     // a cell of it was refused (terrainRefusal)
+  bool showTerrain_ = false;
+  char newLetter_[2] = {0, 0};     // the terrain window's "add a letter" fields
+  int newLetterCost_ = 2;
+  char costsPathField_[1024] = {};
 
   Drag drag_ = Drag::None;
   int dragPane_ = -1;
@@ -294,7 +330,7 @@ class App {
   bool spacePanned_ = false;
 
   FileDialog fileDialog_;
-  enum class FileAction : uint8_t { None, Open, Save, RecordDir } fileAction_ = FileAction::None;
+  enum class FileAction : uint8_t { None, Open, Save, RecordDir, Costs } fileAction_ = FileAction::None;
   Pending pending_ = Pending::None;
   std::string pendingPath_;          // the file to open after the prompt
   bool unsavedPromptOpen_ = false;   // the prompt shows (pending_ may also wait for a Save As)

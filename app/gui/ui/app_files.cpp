@@ -89,7 +89,9 @@ bool App::saveFile(const std::string& path) {
     settings_.addRecent(path);
     if (options_.persist) removeAutosave();
     autosavedSerial_ = editSerial_;
-    inform("saved " + path + " (start/goal in " + sidecarPath(fs::path(path).filename().string()) + ")");
+    inform("saved " + path + " (start/goal in " + sidecarPath(fs::path(path).filename().string()) +
+           (doc_.hasTerrain() ? ", terrain costs in " + fs::path(doc_.costsPath).filename().string() : std::string()) +
+           ")");
     return true;
   } catch (const std::exception& e) {
     reportError(std::string("cannot save: ") + e.what() + " (the file on disk is unchanged)");
@@ -120,7 +122,8 @@ void App::saveAs() {
 }
 
 void App::requestSave(const std::string& path) {
-  if (!samePath(path, doc_.path) && (pathExists(path) || pathExists(sidecarPath(path)))) {
+  if (!samePath(path, doc_.path) &&
+      (pathExists(path) || pathExists(sidecarPath(path)) || (doc_.hasTerrain() && pathExists(costsSidecarPath(path))))) {
     overwriteTarget_ = path;
     overwriteAction_ = FileAction::Save;
     openOverwritePopup_ = true;
@@ -267,6 +270,7 @@ bool App::writeSettingsFile() {
 // can format and write it while the UI goes on.
 struct AutosaveData {
   Grid grid;
+  TerrainCosts costs;  // the document's letters (a grid with terrain is written with them)
   std::string documentPath;
   Point start, goal;
   std::string configDir;
@@ -277,12 +281,18 @@ namespace {
 
 void writeAutosaveFiles(const AutosaveData& d) {
   std::ostringstream map;
-  writeMap(map, d.grid);
+  const bool terrain = !d.grid.unitCosts();
+  const TerrainCosts letters = terrain ? lettersForGrid(d.grid, d.costs) : TerrainCosts{};
+  if (terrain) writeMap(map, d.grid, letters);
+  else writeMap(map, d.grid);
   std::ostringstream info;
   info << "path=" << d.documentPath << "\nstart=" << d.start.x << "," << d.start.y << "\ngoal=" << d.goal.x << ","
        << d.goal.y << "\nconnectivity=" << static_cast<int>(d.grid.connectivity()) << "\n";
+  if (terrain) info << "terrain=1\n";  // the letters are in <autosave>.costs
   fs::create_directories(d.configDir);
-  writeFilesTogether({{d.mapPath, map.str()}, {d.mapPath + ".info", info.str()}});
+  std::vector<FileWrite> files = {{d.mapPath, map.str()}, {d.mapPath + ".info", info.str()}};
+  if (terrain) files.push_back({d.mapPath + ".costs", terrainCostsText(letters)});
+  writeFilesTogether(files);
 }
 
 }  // namespace
@@ -290,7 +300,7 @@ void writeAutosaveFiles(const AutosaveData& d) {
 void App::writeAutosave() {
   settleAutosave();
   if (autosaveUnreadable_) setAsideUnreadableAutosave();
-  writeAutosaveFiles({doc_.grid, doc_.path, doc_.start, doc_.goal, configDir_, autosavePath()});
+  writeAutosaveFiles({doc_.grid, doc_.costs, doc_.path, doc_.start, doc_.goal, configDir_, autosavePath()});
   autosavedSerial_ = editSerial_;
   lastAutosave_ = std::chrono::steady_clock::now();
 }
@@ -330,6 +340,7 @@ void App::startBackgroundAutosave() {
   if (!autosaveData_) autosaveData_ = std::make_shared<AutosaveData>();
   AutosaveData& d = *autosaveData_;
   d.grid = doc_.grid;
+  d.costs = doc_.costs;
   d.documentPath = doc_.path;
   d.start = doc_.start;
   d.goal = doc_.goal;
@@ -370,7 +381,7 @@ void App::setAsideUnreadableAutosave() {
     aside = fs::path(configDir_) / ("autosave-unreadable" + (i > 1 ? "-" + std::to_string(i) : "") + ".map");
     if (!pathExists(aside.string()) && !pathExists(aside.string() + ".info")) break;
   }
-  for (const std::string& suffix : {std::string(), std::string(".info")}) {
+  for (const std::string& suffix : {std::string(), std::string(".info"), std::string(".costs")}) {
     std::error_code ec;
     if (!pathExists(autosavePath() + suffix)) continue;
     fs::rename(autosavePath() + suffix, aside.string() + suffix, ec);
@@ -393,6 +404,7 @@ void App::removeAutosave() {
   std::error_code ec;
   fs::remove(autosavePath(), ec);
   fs::remove(autosavePath() + ".info", ec);
+  fs::remove(autosavePath() + ".costs", ec);
 }
 
 void App::restoreAutosave() {
@@ -403,14 +415,21 @@ void App::restoreAutosave() {
     std::string line, original;
     Point s{0, 0}, g{0, 0};
     Connectivity conn = Connectivity::Eight;
+    bool terrain = false;
     while (std::getline(in, line)) {
+      if (line == "terrain=1") terrain = true;
       if (line.rfind("path=", 0) == 0) original = line.substr(5);
       else if (line.rfind("start=", 0) == 0) std::sscanf(line.c_str() + 6, "%d,%d", &s.x, &s.y);
       else if (line.rfind("goal=", 0) == 0) std::sscanf(line.c_str() + 5, "%d,%d", &g.x, &g.y);
       else if (line == "connectivity=4") conn = Connectivity::Four;
     }
     Document d;
-    d.grid = loadMap(autosavePath(), conn);
+    if (terrain) {
+      d.costs = loadTerrainCosts(autosavePath() + ".costs");
+      d.grid = loadMap(autosavePath(), autosavePath() + ".costs", conn);
+    } else {
+      d.grid = loadMap(autosavePath(), conn);
+    }
     d.start = s;
     d.goal = g;
     placeEndpoints(d.grid, d.start, d.goal);
@@ -437,6 +456,7 @@ void App::drawFilePrompts() {
       case FileAction::Open: requestOpen(*chosen); break;
       case FileAction::Save: requestSave(*chosen); break;
       case FileAction::RecordDir: requestRecording(*chosen); break;
+      case FileAction::Costs: loadCostsFile(*chosen); break;
       case FileAction::None: break;
     }
   } else if (fileAction_ != FileAction::None && !fileDialog_.isOpen()) {

@@ -42,13 +42,17 @@ std::string optimalityText(const PlannerInfo& info) {
 
 // A planner's descriptor as a tooltip: summary, optimality, and why it is
 // disabled on this grid.
-void plannerTooltip(const PlannerInfo& info, Connectivity grid) {
+void plannerTooltip(const PlannerInfo& info, Connectivity grid, bool terrain = false) {
   ImGui::BeginTooltip();
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
   ImGui::TextUnformatted(info.name.c_str());
   if (!info.summary.empty()) ImGui::TextUnformatted(info.summary.c_str());
   ImGui::TextDisabled("%s", optimalityText(info).c_str());
   if (!info.supports(grid)) ImGui::TextUnformatted("Needs 8-connected grids: set Moves to 8 to use it.");
+  if (terrain && !info.runsOnTerrain())
+    ImGui::TextUnformatted("Does not plan on weighted terrain: this grid has terrain costs.");
+  else if (terrain && info.has(kCapCostBlind))
+    ImGui::TextUnformatted("Ignores the terrain costs (fewest moves); the path is priced by the terrain.");
   ImGui::PopTextWrapPos();
   ImGui::EndTooltip();
 }
@@ -108,6 +112,7 @@ void App::drawMenuBar() {
     }
     item("Save", Command::Save);
     item("Save as...", Command::SaveAs);
+    if (ImGui::MenuItem("Terrain costs...", nullptr, showTerrain_)) showTerrain_ = !showTerrain_;
     ImGui::Separator();
     if (ImGui::MenuItem(recording_ ? "Stop recording" : "Record frames...",
                         recording_ ? shortcutText(Command::Cancel) : nullptr)) {
@@ -128,6 +133,7 @@ void App::drawMenuBar() {
     ImGui::Separator();
     item("Wall tool", Command::WallTool, tool_ == Tool::Wall);
     item("Erase tool", Command::EraseTool, tool_ == Tool::Erase);
+    item("Terrain brush", Command::TerrainTool, tool_ == Tool::Terrain);
     item("Smaller brush", Command::SmallerBrush, false, settings_.brush > 1);
     item("Larger brush", Command::LargerBrush, false, settings_.brush < 15);
     if (ImGui::MenuItem("Clear all walls")) {
@@ -198,9 +204,13 @@ void App::drawPlannerSection() {
     ImGui::PushID(i);
     RunController& run = pane(i);
     const std::string label = paneCount() == 1 ? "Planner" : "Pane " + std::to_string(i + 1);
-    const bool comboOpen = ImGui::BeginCombo(label.c_str(), run.displayName().c_str());
+    const bool terrain = !doc_.grid.unitCosts();
+    const PlannerInfo* current = run.info();
+    const std::string shown =
+        run.displayName() + (terrain && current && !current->runsOnTerrain() ? " (no terrain)" : "");
+    const bool comboOpen = ImGui::BeginCombo(label.c_str(), shown.c_str());
     if (!comboOpen && ImGui::IsItemHovered())
-      if (const PlannerInfo* info = run.info()) plannerTooltip(*info, doc_.grid.connectivity());
+      if (const PlannerInfo* info = run.info()) plannerTooltip(*info, doc_.grid.connectivity(), terrain);
     if (comboOpen) {
       // Grouped by kind (PageUp / PageDown go through the same order).
       std::optional<PlannerKind> group;
@@ -210,11 +220,13 @@ void App::drawPlannerSection() {
           ImGui::TextDisabled(info->kind == PlannerKind::Static ? "classic" : "dynamic (the paper)");
         }
         // A planner that cannot run on this grid is shown, disabled, with the reason.
-        const bool usable = info->supports(doc_.grid.connectivity());
-        if (ImGui::Selectable(info->name.c_str(), info->id == run.config().plannerId,
+        const bool usable = info->supports(doc_.grid.connectivity()) && (!terrain || info->runsOnTerrain());
+        const std::string name = info->name + (terrain && !info->runsOnTerrain() ? " (no terrain)" : "");
+        if (ImGui::Selectable(name.c_str(), info->id == run.config().plannerId,
                               usable ? ImGuiSelectableFlags_None : ImGuiSelectableFlags_Disabled))
           setPanePlanner(i, info->id);
-        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) plannerTooltip(*info, doc_.grid.connectivity());
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+          plannerTooltip(*info, doc_.grid.connectivity(), terrain);
       }
       ImGui::EndCombo();
     }
@@ -324,10 +336,24 @@ void App::drawRunSection() {
 }
 
 void App::drawEditSection() {
-  int t = tool_ == Tool::Wall ? 0 : 1;
+  int t = static_cast<int>(tool_);
   if (ImGui::RadioButton("Wall (B)", &t, 0)) tool_ = Tool::Wall;
   ImGui::SameLine();
   if (ImGui::RadioButton("Erase (E)", &t, 1)) tool_ = Tool::Erase;
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Terrain (H)", &t, 2)) setTerrainLetter(terrainLetter_);
+  // The palette: the costs table's passable letters, the brush's one highlighted.
+  int shown = 0;
+  for (char l : doc_.costs.letters()) {
+    const int cost = doc_.costs.costOf(l);
+    if (cost <= 0) continue;
+    const std::string label = std::string(1, l) + " " + std::to_string(cost) + "##terrain" + std::to_string(shown);
+    if (shown++ % 5) ImGui::SameLine();
+    if (ImGui::Selectable(label.c_str(), tool_ == Tool::Terrain && l == terrainLetter_, 0,
+                          ImVec2(ImGui::GetFontSize() * 2.6f, 0)))
+      setTerrainLetter(l);
+  }
+  if (ImGui::SmallButton("Terrain costs...")) showTerrain_ = true;
   int b = settings_.brush;
   if (ImGui::SliderInt("Brush", &b, 1, 15)) setBrush(b);
   if (ImGui::Button("New grid...")) openNewGridPopup_ = true;
@@ -479,6 +505,7 @@ void App::drawNewGridDialog() {
 
 void App::drawDialogs() {
   drawFilePrompts();
+  drawTerrainWindow();
   drawNewGridDialog();
   if (openAutosavePopup_) {
     ImGui::OpenPopup("Restore unsaved map?");

@@ -99,6 +99,7 @@ void App::drawGridWindow(const render::Rect& area) {
   render::LegendKeys legendKeys;
   for (const auto& p : panes_)  // the selected planners, also before a run starts
     if (const PlannerInfo* info = p->run.info()) legendKeys.add(*info);
+  legendKeys.addTerrain(doc_.grid, &doc_.costs);
   const float legendW = area.width() - 2 * pad;
   const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), legendW, style, legendKeys).y;
   const render::Rect panesArea{{area.min.x + pad, area.min.y + pad},
@@ -178,7 +179,7 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
         dragPane_ = i;
         if (*cell == doc_.start) drag_ = Drag::MoveStart;
         else if (*cell == doc_.goal) drag_ = Drag::MoveGoal;
-        else drag_ = tool_ == Tool::Wall ? Drag::Paint : Drag::Erase;
+        else drag_ = tool_ == Tool::Erase ? Drag::Erase : Drag::Paint;
         dragButton_ = ImGuiMouseButton_Left;
       } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) && cell) {
         dragPane_ = i;
@@ -186,8 +187,14 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
         dragButton_ = ImGuiMouseButton_Right;
       }
       if (dragPane_ == i && (drag_ == Drag::Paint || drag_ == Drag::Erase)) {
-        doc_.history.begin(drag_ == Drag::Paint ? "paint" : "erase");
-        paintBrush(*cell, drag_ == Drag::Paint);
+        // Walls are cost 0; erasing leaves plain ground (cost 1); the terrain brush its letter's cost.
+        const int terrain = doc_.costs.costOf(terrainLetter_);
+        strokeCost_ = drag_ == Drag::Erase                       ? 1
+                      : tool_ == Tool::Terrain && terrain > 0 ? static_cast<uint8_t>(terrain)
+                                                                 : 0;
+        strokeRefused_ = false;
+        doc_.history.begin(drag_ == Drag::Erase ? "erase" : strokeCost_ > 1 ? "paint terrain" : "paint");
+        paintBrush(*cell, strokeCost_);
         lastCell_ = *cell;
       }
       if (dragPane_ == i && (drag_ == Drag::MoveStart || drag_ == Drag::MoveGoal)) dragTarget_ = cell;
@@ -207,7 +214,7 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
     case Drag::Paint:
     case Drag::Erase:
       if (cell && !(*cell == lastCell_)) {
-        paintLine(lastCell_, *cell, drag_ == Drag::Paint);
+        paintLine(lastCell_, *cell, strokeCost_);
         lastCell_ = *cell;
       }
       if (!ImGui::IsMouseDown(dragButton_)) {
@@ -236,9 +243,14 @@ void App::drawTooltip(const Pane& p, Point cell) {
   const Navigator* nav = p.run.navigator();
   const Grid& world = nav ? nav->trueWorld() : doc_.grid;
   std::string what = world.blocked(c) ? "blocked" : "free";
+  if (!world.blocked(c) && doc_.hasTerrain()) {
+    const char letter = doc_.costs.letterFor(world.cost(c));
+    what += ", cost " + std::to_string(world.cost(c));
+    if (letter) what += std::string(" '") + letter + "'";
+  }
   if (nav && !nav->options().knownWorld) {
     if (!nav->sensed(c)) what += ", not sensed yet";
-    else if (nav->belief().blocked(c) != world.blocked(c)) what += ", agent believes otherwise";
+    else if (nav->belief().cost(c) != world.cost(c)) what += ", agent believes otherwise";
   }
   if (cell == (nav ? nav->start() : doc_.start)) what += ", start";
   if (cell == (nav ? nav->goal() : doc_.goal)) what += ", goal";

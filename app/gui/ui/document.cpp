@@ -84,6 +84,7 @@ void placeConnectedEndpoints(const Grid& g, Point& start, Point& goal) {
 }
 
 std::string sidecarPath(const std::string& mapPath) { return mapPath + ".start.scen"; }
+std::string costsSidecarPath(const std::string& mapPath) { return mapPath + ".costs"; }
 
 void requireRegularFile(const std::string& path) {
   namespace fs = std::filesystem;
@@ -99,10 +100,20 @@ void requireRegularFile(const std::string& path) {
   throw MapError(path, 0, std::string(what) + ", not a map file; only regular files are opened");
 }
 
-Document loadDocument(const std::string& path) {
+Document loadDocument(const std::string& path, const std::string& costsPath) {
   requireRegularFile(path);
   Document doc;
-  doc.grid = loadMap(path);
+  std::string costs = costsPath;
+  if (std::error_code ec; costs.empty() && std::filesystem::is_regular_file(costsSidecarPath(path), ec))
+    costs = costsSidecarPath(path);
+  if (costs.empty()) {
+    doc.grid = loadMap(path);
+  } else {
+    requireRegularFile(costs);
+    doc.costs = loadTerrainCosts(costs);
+    doc.grid = loadMap(path, costs);
+    doc.costsPath = costs;
+  }
   doc.path = path;
   bool named = false;
   for (const std::string& scen : {sidecarPath(path), path + ".scen"}) {
@@ -128,7 +139,11 @@ Document loadDocument(const std::string& path) {
 
 void saveDocument(Document& doc, const std::string& path) {
   std::ostringstream map;
-  writeMap(map, doc.grid);
+  const bool terrain = doc.hasTerrain();
+  const std::string costsPath = path == doc.path && !doc.costsPath.empty() ? doc.costsPath : costsSidecarPath(path);
+  const TerrainCosts letters = terrain ? lettersForGrid(doc.grid, doc.costs) : TerrainCosts{};
+  if (terrain) writeMap(map, doc.grid, letters);
+  else writeMap(map, doc.grid);
   ScenarioEntry e;
   e.map = std::filesystem::path(path).filename().string();
   e.mapWidth = doc.grid.width();
@@ -137,7 +152,13 @@ void saveDocument(Document& doc, const std::string& path) {
   e.goal = doc.goal;
   std::ostringstream scen;
   writeScenario(scen, {e});
-  writeFilesTogether({{path, map.str()}, {sidecarPath(path), scen.str()}});
+  std::vector<FileWrite> files = {{path, map.str()}, {sidecarPath(path), scen.str()}};
+  if (terrain) files.push_back({costsPath, terrainCostsText(letters)});
+  writeFilesTogether(files);
+  if (terrain) {
+    doc.costs = letters;
+    doc.costsPath = costsPath;
+  }
   doc.path = path;
   doc.dirty = false;
 }

@@ -11,6 +11,7 @@
 
 #include "replan/edit_history.h"
 #include "replan/grid.h"
+#include "replan/terrain_costs.h"
 
 namespace replan::ui {
 
@@ -20,6 +21,12 @@ struct Document {
   Point start;
   Point goal;
   std::string path;  // empty = not saved yet
+  // Weighted terrain: the map letters of the costs (what the map was read
+  // with, else the default palette) and the costs file it was read from or
+  // is saved to (empty: none yet; a map with terrain then saves to
+  // costsSidecarPath). The terrain brush paints these letters.
+  TerrainCosts costs = defaultTerrainPalette();
+  std::string costsPath;
   bool dirty = false;
   EditHistory history;
   // Changes with every change of `grid` (call touch()); a new Document has a
@@ -28,6 +35,8 @@ struct Document {
 
   void touch();
   std::string displayName() const;  // file name or "untitled"
+  // Saved with a costs file: the grid has terrain, or the map was read with one.
+  bool hasTerrain() const { return !grid.unitCosts() || !costsPath.empty(); }
 };
 
 // Nearest free cell to p (by grid distance, scanning rings), or nullopt if every cell is blocked.
@@ -43,6 +52,9 @@ void placeConnectedEndpoints(const Grid& g, Point& start, Point& goal);
 
 // Path of the start/goal sidecar of a map file.
 std::string sidecarPath(const std::string& mapPath);
+// Path of the terrain costs file a map is opened with when it exists, and
+// saved with when it has terrain and no costs file yet: "<map>.costs".
+std::string costsSidecarPath(const std::string& mapPath);
 
 // Throws MapError "path: is a named pipe (FIFO) ..." unless `path` is a regular
 // file (or a link to one): checked before opening, since opening a FIFO or a
@@ -51,10 +63,14 @@ void requireRegularFile(const std::string& path);
 
 // Reads a .map (MapError on failure; only regular files, see requireRegularFile) and takes start/goal from its sidecar,
 // else from the first entry of "<map>.scen", when they fit the map; otherwise
-// start/goal are placed automatically.
-Document loadDocument(const std::string& path);
+// start/goal are placed automatically. The letters are looked up in
+// `costsPath` when given, else in costsSidecarPath(path) when that exists
+// (MapError "file:line: ..." for a letter it does not give).
+Document loadDocument(const std::string& path, const std::string& costsPath = "");
 // Writes the map and the sidecar as a pair (writeFilesTogether: both or
-// neither); clears dirty. Throws on failure and leaves the old files as they were.
+// neither), with terrain (hasTerrain) the costs file too, all three or none:
+// doc.costsPath when saving over doc.path, else costsSidecarPath(path);
+// clears dirty. Throws on failure and leaves the old files as they were.
 void saveDocument(Document& doc, const std::string& path);
 
 }  // namespace replan::ui

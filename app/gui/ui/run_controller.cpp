@@ -308,6 +308,17 @@ void RunController::setTrueCell(Point p, bool blocked) {
   if (!nav_) return;
   touch();
   guarded([&] { return nav_->setTrueCell(p, blocked); });
+  afterWorldChange();
+}
+
+void RunController::setTrueCost(Point p, uint8_t cost) {
+  if (!nav_) return;
+  touch();
+  guarded([&] { return nav_->setTrueCost(p, cost); });
+  afterWorldChange();
+}
+
+void RunController::afterWorldChange() {
   markWorldChanged();
   planDirty_ = true;
   for (const Event& e : planner_->takeEvents()) {

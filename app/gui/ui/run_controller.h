@@ -70,6 +70,8 @@ class RunController {
   bool wouldRefuse(Point p) const;
   // Changes the run's true world (known world: the planner is told at once).
   void setTrueCell(Point p, bool blocked);
+  // The same for a terrain cost (0 = blocked): Navigator::setTrueCost.
+  void setTrueCost(Point p, uint8_t cost);
   // The goal moved mid-run: the agent stays, keeps what it knows, and searches
   // anew toward g (a finished run continues). False if the run refuses.
   bool moveGoal(Point g);
@@ -97,6 +99,7 @@ class RunController {
  private:
   void afterStep(uint64_t movesBefore, NavPhase phaseBefore);
   void touch();
+  void afterWorldChange();  // after setTrueCell / setTrueCost: the planner's events
   // Runs a navigator call; an exception ends the run with its message.
   template <class F>
   bool guarded(F&& action);

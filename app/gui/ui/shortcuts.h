@@ -31,6 +31,7 @@ enum class Command : uint8_t {
   Quit,
   WallTool,
   EraseTool,
+  TerrainTool,
   SmallerBrush,
   LargerBrush,
   Fit,
@@ -87,6 +88,7 @@ inline constexpr KeyBinding kKeyBindings[] = {
     {Command::Quit, {{'Q', Mods::Ctrl}}, "Quit", kWhileTyping},
     {Command::WallTool, {{'B'}}, "Wall tool"},
     {Command::EraseTool, {{'E'}}, "Erase tool"},
+    {Command::TerrainTool, {{'H'}}, "Terrain brush; again: its next letter (File > Terrain costs: the table)"},
     {Command::SmallerBrush, {{key::LeftBracket}}, "Smaller brush", kRepeat},
     {Command::LargerBrush, {{key::RightBracket}}, "Larger brush", kRepeat},
     {Command::Fit, {{'F'}}, "Fit the grid to the window"},
@@ -111,7 +113,7 @@ struct MouseHint {
 
 inline constexpr MouseHint kMouseHints[] = {
     {"Left drag", "Paint with the tool (drag S or G to move them)"},
-    {"Right drag", "Erase"},
+    {"Right drag", "Erase (walls and terrain back to plain ground)"},
     {"Wheel", "Zoom around the cursor"},
     {"Middle drag or Space+drag", "Pan"},
 };

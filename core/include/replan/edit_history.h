@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <optional>
 #include <string>
@@ -23,6 +24,10 @@ struct CellChange {
   Cell cell = kNoCell;
   bool before = false;  // blocked before the edit
   bool after = false;   // blocked after it
+  // Terrain cost (Grid::cost, 0 = blocked) before and after: what applyEdit
+  // restores, so a wall painted over terrain undoes back to that terrain.
+  uint8_t costBefore = 1;
+  uint8_t costAfter = 1;
 };
 
 // A whole grid in 1 bit per cell, plus a byte per cell only when it has
@@ -57,7 +62,8 @@ struct Edit {
 enum class EditSide : bool { Before, After };
 
 // Applies the cell changes and grid of one side to `grid` (start/goal are the
-// caller's: read them from the edit). Returns the cells whose blocked bit changed.
+// caller's: read them from the edit). Returns the cells whose cost changed
+// (a blocked bit is a cost: 0).
 std::vector<Cell> applyEdit(const Edit& e, EditSide side, Grid& grid);
 
 class EditHistory {
@@ -70,6 +76,8 @@ class EditHistory {
   // before == after are dropped on commit; an empty stroke is not stored.
   void begin(std::string label);
   void record(Cell c, bool before, bool after);
+  // The same with terrain costs (0 = blocked); record() is recordCost with 0 / 1.
+  void recordCost(Cell c, uint8_t before, uint8_t after);
   bool inStroke() const { return stroke_.has_value(); }
   // Stores the stroke (if not empty) and clears the redo list. Returns true if stored.
   bool commit();

@@ -58,4 +58,9 @@ std::string terrainCostsText(const TerrainCosts& costs);
 // GridError if the grid holds more distinct costs than there are letters.
 TerrainCosts lettersForGrid(const Grid& grid, const TerrainCosts& known = {});
 
+// The GUI's terrain brush before a costs file is loaded: ". 1" and six
+// lowercase letters for 2..7 (g grass 2, s sand 3, f forest 4, h hills 5,
+// m mud 6, r rock 7); none of them is a MovingAI wall letter (@ O T W).
+TerrainCosts defaultTerrainPalette();
+
 }  // namespace replan

@@ -82,11 +82,14 @@ class GridRenderer {
     int w = 0, h = 0;
     bool dim = false, tintUpdated = false;
     ImU32 freeCell = 0, blockedCell = 0, unknownFree = 0, unknownBlocked = 0, open = 0, closed = 0, inconsistent = 0,
-          updated = 0, openBackward = 0, closedBackward = 0, scanned = 0, marked = 0;
+          updated = 0, openBackward = 0, closedBackward = 0, scanned = 0, marked = 0, terrainLight = 0, terrainMid = 0,
+          terrainHeavy = 0;
     friend bool operator==(const ColorKey&, const ColorKey&) = default;
   };
   void recolor(const GridScene& scene, const Theme& theme, bool dim, bool beliefOk, bool mask, bool usePlanner,
                bool tintUpdated);
+  void recolorTerrain(const GridScene& scene, const Theme& theme, bool useBelief, const uint8_t* sensedBits,
+                      const uint8_t* flagBits);
   void upload(int w, int h);
 
   unsigned texture_ = 0;
@@ -119,6 +122,18 @@ struct LegendKeys {
   bool backward = false;  // kCapBidirectional: backward open / closed, meeting cell
   bool jumps = false;     // kCapJumps: scanned by a jump, jump point
   std::vector<std::string> cells;  // each registered planner's fieldLabels, once
+  // Weighted terrain: the letters and costs above 1 on the grid, by cost, and
+  // the cost range the ramp spans (empty on a unit-cost grid).
+  struct TerrainKey {
+    char letter;
+    int cost;
+    friend bool operator==(const TerrainKey&, const TerrainKey&) = default;
+  };
+  std::vector<TerrainKey> terrain;
+  int terrainLo = 0, terrainHi = 0;
+  // The costs on `grid` with their letters (`letters` where it has the cost,
+  // else lettersForGrid's); nothing for a unit-cost grid. Replaces earlier terrain.
+  void addTerrain(const Grid& grid, const TerrainCosts* letters = nullptr);
   void add(const PlannerInfo& info);
   // describe(planner)'s capabilities; an unregistered planner adds hasRhs() only.
   // nullptr adds nothing.

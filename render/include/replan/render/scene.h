@@ -10,6 +10,7 @@
 #include "replan/grid.h"
 #include "replan/planner.h"
 #include "replan/registry.h"
+#include "replan/terrain_costs.h"
 
 namespace replan::render {
 
@@ -45,6 +46,10 @@ struct GridScene {
   // this number is, so the renderer may skip recolouring a big grid. 0 = no
   // promise: recolour every frame. Unique across runs (see nextSceneRevision).
   uint64_t revision = 0;
+
+  // optional: the map letters of the terrain costs (legend, tooltips);
+  // nullptr = letters chosen by lettersForGrid.
+  const TerrainCosts* terrainLetters = nullptr;
 
   std::string title;              // pane title, e.g. the planner's display name
   std::string status;             // short status after the counters, e.g. "searching", "reached"

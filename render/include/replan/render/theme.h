@@ -39,10 +39,25 @@ struct Theme {
   ImU32 cellText;      // numbers inside cells
   ImU32 cellTextBg;    // behind numbers, for contrast on coloured cells
   ImU32 legendBg;
+  // Weighted terrain (passable cells costing more than 1): a sequential sand
+  // ramp from `terrainLight` (the grid's cheapest such cost) through
+  // `terrainMid` to `terrainHeavy` (its dearest), lightness changing
+  // monotonically so it reads without colour vision. It stays clear of the
+  // plan colour (dark: yellow on darker sand; light: blue on pale sand) and
+  // of the saturated search colours, which win over it on searched cells.
+  ImU32 terrainLight;
+  ImU32 terrainMid;
+  ImU32 terrainHeavy;
 
   static Theme dark();
   static Theme light();  // high contrast, for projectors
 };
+
+// The colour of a passable cell costing `cost` on a grid whose costs above 1
+// span lo..hi (cost 1: theme.freeCell).
+ImU32 terrainColor(const Theme& theme, int cost, int lo, int hi);
+// Black or white, whichever reads better on `background` (relative luminance).
+ImU32 textColorOn(ImU32 background);
 
 // "dark" or "light"; nullopt otherwise.
 std::optional<Theme> themeByName(std::string_view name);

@@ -1,0 +1,161 @@
+// Weighted terrain in the GUI: the costs table (File > Terrain costs...),
+// loading a costs file for the current map, and changing a letter's cost.
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+#include "app.h"
+#include "replan/map_io.h"
+
+namespace replan::ui {
+
+Grid App::remapTerrain(const Grid& g, const TerrainCosts& to) const {
+  std::array<int, 256> next{};
+  for (int k = 0; k < 256; ++k) {
+    next[static_cast<size_t>(k)] = k;
+    const char letter = doc_.costs.letterFor(k);
+    if (letter && to.costOf(letter) != TerrainCosts::kNone) next[static_cast<size_t>(k)] = to.costOf(letter);
+  }
+  Grid out = g;
+  for (Cell c = 0; c < g.cellCount(); ++c) {
+    const int k = next[g.cost(c)];
+    if (k != g.cost(c)) out.setCost(c, static_cast<uint8_t>(k));
+  }
+  return out;
+}
+
+bool App::loadCostsFile(const std::string& path) {
+  try {
+    requireRegularFile(path);
+    const TerrainCosts costs = loadTerrainCosts(path);
+    Grid g;
+    std::string how;
+    if (!doc_.path.empty() && !doc_.dirty) {
+      // The map as saved, its letters read with the new costs (a letter the file lacks: "map:line: ...").
+      g = loadMap(doc_.path, path, doc_.grid.connectivity());
+      how = "read " + doc_.displayName() + " again with them";
+    } else {
+      g = remapTerrain(doc_.grid, costs);
+      how = "each cell's letter takes its new cost";
+    }
+    const bool changed = !(g == doc_.grid);
+    if (changed) replaceGrid(std::move(g), doc_.start, doc_.goal, "terrain costs");
+    doc_.costs = costs;
+    doc_.costsPath = path;
+    if (doc_.costs.costOf(terrainLetter_) <= 0)
+      for (char l : doc_.costs.letters())
+        if (doc_.costs.costOf(l) > 0) {
+          terrainLetter_ = l;
+          break;
+        }
+    markEdited();  // the map now saves with this costs file
+    inform("terrain costs from " + path + ": " + std::to_string(costs.letters().size()) + " letters" +
+           (changed ? "; " + how : ""));
+    return true;
+  } catch (const std::exception& e) {
+    reportError(std::string("cannot load the terrain costs: ") + e.what());
+    return false;
+  }
+}
+
+bool App::setLetterCost(char letter, int cost) {
+  if (letter <= ' ' || letter > '~') {
+    setMessage("a terrain letter is one printable character");
+    return false;
+  }
+  if (cost < 0 || cost > 255) {
+    setMessage("a terrain cost is 0..255 (0 = blocked)");
+    return false;
+  }
+  const int old = doc_.costs.costOf(letter);
+  if (old == cost) return true;
+  if (cost > 1 && !terrainRefusal().empty()) {
+    setMessage(terrainRefusal());
+    return false;
+  }
+  TerrainCosts next = doc_.costs;
+  next.set(letter, static_cast<uint8_t>(cost));
+  // The cells drawn with this letter (the first letter of their cost) take the new cost.
+  Grid g = doc_.grid;
+  if (old != TerrainCosts::kNone && doc_.costs.letterFor(old) == letter) {
+    TerrainCosts only;
+    only.set(letter, static_cast<uint8_t>(cost));
+    g = remapTerrain(doc_.grid, only);
+  }
+  bool refused = false;
+  if (cost == 0)  // never a wall under the start, the goal or an agent
+    for (const Point p : {doc_.start, doc_.goal})
+      if (g.blocked(p)) {
+        g.setCost(p, doc_.grid.cost(p));
+        refused = true;
+      }
+  if (!(g == doc_.grid)) replaceGrid(std::move(g), doc_.start, doc_.goal, "terrain cost");
+  doc_.costs = next;
+  markEdited();
+  setMessage(std::string("terrain '") + letter + "' costs " + std::to_string(cost) +
+             (refused ? " (the start and goal keep their cost)" : ""));
+  return true;
+}
+
+void App::drawTerrainWindow() {
+  if (!showTerrain_) return;
+  ImGui::SetNextWindowSize(ImVec2(360, 420), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Terrain costs", &showTerrain_)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::TextWrapped("Costs file: %s", doc_.costsPath.empty()
+                                          ? (doc_.path.empty() ? "none yet (saved next to the map as <map>.costs)"
+                                                               : ("none yet (saved as " + costsSidecarPath(doc_.displayName()) + ")").c_str())
+                                          : doc_.costsPath.c_str());
+  if (ImGui::Button("Load costs file...")) {
+    fileAction_ = FileAction::Costs;
+    fileDialog_.open(FileDialog::Mode::Open, "Load terrain costs",
+                     doc_.costsPath.empty() ? (doc_.path.empty() ? std::string() : costsSidecarPath(doc_.path))
+                                            : doc_.costsPath);
+  }
+  ImGui::TextDisabled("One 'LETTER COST' line per map letter, 1..255, 0 = blocked.");
+
+  // How many cells of each cost the grid has, for the table.
+  std::array<int, 256> count{};
+  for (uint8_t k : doc_.grid.costs()) ++count[k];
+  if (ImGui::BeginTable("costs", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+    for (const char* h : {"Letter", "Cost", "Cells", "Brush"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    const std::string letters = doc_.costs.letters();  // a copy: editing a cost may add nothing, but stays safe
+    for (size_t i = 0; i < letters.size(); ++i) {
+      const char l = letters[i];
+      const int cost = doc_.costs.costOf(l);
+      ImGui::PushID(static_cast<int>(i));
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%c", l);
+      ImGui::TableNextColumn();
+      int edited = cost;
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::InputInt("##cost", &edited, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue))
+        setLetterCost(l, std::clamp(edited, 0, 255));
+      ImGui::TableNextColumn();
+      const bool first = doc_.costs.letterFor(cost) == l;  // the cells of that cost are drawn with this letter
+      ImGui::Text("%d", first ? count[static_cast<size_t>(cost)] : 0);
+      ImGui::TableNextColumn();
+      if (cost > 0 && ImGui::Selectable("paint", tool_ == Tool::Terrain && terrainLetter_ == l)) setTerrainLetter(l);
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 2.0f);
+  ImGui::InputText("##newletter", newLetter_, sizeof newLetter_);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+  ImGui::InputInt("##newcost", &newLetterCost_);
+  newLetterCost_ = std::clamp(newLetterCost_, 0, 255);
+  ImGui::SameLine();
+  if (ImGui::Button("Add / set letter") && newLetter_[0]) setLetterCost(newLetter_[0], newLetterCost_);
+  ImGui::TextDisabled("Saving the map writes the .map and its costs file together.");
+  ImGui::End();
+}
+
+}  // namespace replan::ui
