@@ -28,11 +28,13 @@ size_t Edit::bytes() const {
   size_t n = sizeof(Edit) + label.capacity() + cells.capacity() * sizeof(CellChange);
   if (gridBefore) n += gridBefore->bytes();
   if (gridAfter) n += gridAfter->bytes();
+  if (costsBefore) n += sizeof(TerrainCosts);
+  if (costsAfter) n += sizeof(TerrainCosts);
   return n;
 }
 
 bool Edit::empty() const {
-  return cells.empty() && !startAfter && !goalAfter && !gridAfter;
+  return cells.empty() && !startAfter && !goalAfter && !gridAfter && !costsAfter;
 }
 
 std::vector<Cell> applyEdit(const Edit& e, EditSide side, Grid& grid) {

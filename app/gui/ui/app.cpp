@@ -343,6 +343,7 @@ void App::endpointsMoved(bool startMoved, bool goalMoved) {
 
 void App::applyHistory(const Edit& e, EditSide side) {
   const bool after = side == EditSide::After;
+  if (const auto& costs = after ? e.costsAfter : e.costsBefore) doc_.costs = *costs;
   if (e.gridBefore || e.gridAfter) {
     applyEdit(e, side, doc_.grid);
     if (const auto& s = after ? e.startAfter : e.startBefore) doc_.start = *s;
@@ -398,10 +399,15 @@ void App::redo() {
   else setMessage("nothing to redo");
 }
 
-void App::replaceGrid(Grid g, Point start, Point goal, const std::string& label) {
+void App::replaceGrid(Grid g, Point start, Point goal, const std::string& label,
+                      const std::optional<TerrainCosts>& costs) {
   placeEndpoints(g, start, goal);
   Edit e;
   e.label = label;
+  if (costs) {
+    e.costsBefore = doc_.costs;
+    e.costsAfter = *costs;
+  }
   e.gridBefore = doc_.grid;
   e.gridAfter = g;
   e.startBefore = doc_.start;
@@ -411,6 +417,7 @@ void App::replaceGrid(Grid g, Point start, Point goal, const std::string& label)
   doc_.history.push(e);
   noteDroppedHistory();
   doc_.grid = std::move(g);
+  if (costs) doc_.costs = *costs;
   doc_.start = start;
   doc_.goal = goal;
   resetRun();

@@ -176,6 +176,8 @@ class App {
   render::GridScene paneScene(int i) const { return sceneFor(*panes_[static_cast<size_t>(i)]); }
   const render::GridRenderer& paneRenderer(int i) const { return panes_[static_cast<size_t>(i)]->renderer; }
   const render::ViewState& view() const { return view_; }
+  // The first line of the hover tooltip over pane i's cell: "(3,4)  free, cost 3 's', start".
+  std::string hoverText(int pane, Point cell) const;
   int selectedPane() const { return selected_; }
   const std::string& message() const { return message_; }
   bool summaryVisible() const { return showSummary_; }
@@ -230,7 +232,9 @@ class App {
   // Tells the active runs that doc_'s start and/or goal moved (mid-run).
   void endpointsMoved(bool startMoved, bool goalMoved);
   void applyHistory(const Edit& e, EditSide side);
-  void replaceGrid(Grid g, Point start, Point goal, const std::string& label);
+  // `costs`: the new terrain letters table, undone with the grid.
+  void replaceGrid(Grid g, Point start, Point goal, const std::string& label,
+                   const std::optional<TerrainCosts>& costs = std::nullopt);
   void noteAll(const std::string& line);
   void setMessage(std::string m);      // the status line only
   void inform(std::string m);          // status line and Messages

@@ -41,8 +41,7 @@ bool App::loadCostsFile(const std::string& path) {
       how = "each cell's letter takes its new cost";
     }
     const bool changed = !(g == doc_.grid);
-    if (changed) replaceGrid(std::move(g), doc_.start, doc_.goal, "terrain costs");
-    doc_.costs = costs;
+    replaceGrid(std::move(g), doc_.start, doc_.goal, "terrain costs", costs);
     doc_.costsPath = path;
     if (doc_.costs.costOf(terrainLetter_) <= 0)
       for (char l : doc_.costs.letters())
@@ -91,9 +90,8 @@ bool App::setLetterCost(char letter, int cost) {
         g.setCost(p, doc_.grid.cost(p));
         refused = true;
       }
-  if (!(g == doc_.grid)) replaceGrid(std::move(g), doc_.start, doc_.goal, "terrain cost");
-  doc_.costs = next;
-  markEdited();
+  // One undoable edit for the table and its cells (the run restarts: its costs changed).
+  replaceGrid(std::move(g), doc_.start, doc_.goal, "terrain cost", next);
   setMessage(std::string("terrain '") + letter + "' costs " + std::to_string(cost) +
              (refused ? " (the start and goal keep their cost)" : ""));
   return true;

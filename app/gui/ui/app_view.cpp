@@ -237,8 +237,8 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
   }
 }
 
-void App::drawTooltip(const Pane& p, Point cell) {
-  ImGui::BeginTooltip();
+std::string App::hoverText(int pane, Point cell) const {
+  const Pane& p = *panes_[static_cast<size_t>(pane)];
   const Cell c = doc_.grid.index(cell);
   const Navigator* nav = p.run.navigator();
   const Grid& world = nav ? nav->trueWorld() : doc_.grid;
@@ -255,7 +255,16 @@ void App::drawTooltip(const Pane& p, Point cell) {
   if (cell == (nav ? nav->start() : doc_.start)) what += ", start";
   if (cell == (nav ? nav->goal() : doc_.goal)) what += ", goal";
   if (nav && cell == nav->agent()) what += ", agent";
-  ImGui::Text("(%d,%d)  %s", cell.x, cell.y, what.c_str());
+  return "(" + std::to_string(cell.x) + "," + std::to_string(cell.y) + ")  " + what;
+}
+
+void App::drawTooltip(const Pane& p, Point cell) {
+  ImGui::BeginTooltip();
+  const Cell c = doc_.grid.index(cell);
+  int paneIndex = 0;
+  for (int i = 0; i < paneCount(); ++i)
+    if (panes_[static_cast<size_t>(i)].get() == &p) paneIndex = i;
+  ImGui::TextUnformatted(hoverText(paneIndex, cell).c_str());
   const Planner* planner = p.run.planner();
   if (planner && planner->status() != Status::Idle) {
     const CellView v = planner->cellView(c);

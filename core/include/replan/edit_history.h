@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "replan/grid.h"
+#include "replan/terrain_costs.h"
 
 namespace replan {
 
@@ -53,6 +54,9 @@ struct Edit {
   std::optional<Point> startBefore, startAfter;
   std::optional<Point> goalBefore, goalAfter;
   std::optional<GridSnapshot> gridBefore, gridAfter;  // whole-world replacement
+  // The map letters of the terrain costs, when the edit changed them (the
+  // caller keeps the table; applyEdit leaves it alone).
+  std::optional<TerrainCosts> costsBefore, costsAfter;
   bool empty() const;
   // What the edit holds in memory, roughly (for the history's byte cap).
   size_t bytes() const;
