@@ -40,8 +40,8 @@ Grid maze() {
 constexpr Point kMazeStart{0, 0};
 constexpr Point kMazeGoal{6, 6};
 
-std::unique_ptr<headless::OffscreenContext> makeContext() {
-  auto gl = std::make_unique<headless::OffscreenContext>(kSize, kSize);
+std::unique_ptr<headless::OffscreenContext> makeContext(int size = kSize) {
+  auto gl = std::make_unique<headless::OffscreenContext>(size, size);
   INFO("snapshot tests need DejaVu Sans: apt-get install fonts-dejavu-core");
   REQUIRE(gl->fonts().fromTtf);
   return gl;
@@ -61,12 +61,35 @@ golden::Image draw(headless::OffscreenContext& gl, const std::vector<const rende
   std::vector<render::PaneInput> panes;
   for (size_t i = 0; i < scenes.size(); ++i) panes.push_back({scenes[i], &renderers[i], {}});
   ImDrawList* dl = gl.beginFrame();
-  render::drawFrame(dl, {{0, 0}, {float(kSize), float(kSize)}}, panes, st, legend);
+  render::drawFrame(dl, {{0, 0}, {float(gl.width()), float(gl.height())}}, panes, st, legend);
   golden::Image im;
   im.width = gl.width();
   im.height = gl.height();
   im.rgba = gl.endFrame(st.theme.background);
   return im;
+}
+
+// The maze with weighted terrain: g 2 (light) and r 7 (heavy) cells, the
+// letters read through a costs table like a .map with its costs file.
+TerrainCosts terrainLetters() {
+  TerrainCosts costs;
+  costs.set('.', 1);
+  costs.set('g', 2);
+  costs.set('s', 4);
+  costs.set('r', 7);
+  costs.set('@', 0);
+  return costs;
+}
+Grid terrainMaze() {
+  std::istringstream in("type octile\nheight 7\nwidth 7\nmap\n"
+                        "..g@...\n"
+                        ".@g@.@.\n"
+                        ".@sss@.\n"
+                        ".@@@r@.\n"
+                        "gg.@r@.\n"
+                        "@@.@rrr\n"
+                        "....@@.\n");
+  return readMap(in, "terrain", terrainLetters(), "terrain.costs", Connectivity::Four);
 }
 
 // A finished static search on the maze, as a scene.
@@ -76,7 +99,7 @@ struct SolvedMaze {
   std::vector<Cell> path;
   render::GridScene scene;
 
-  explicit SolvedMaze(const char* id) : planner(makePlanner(id)) {
+  explicit SolvedMaze(const char* id, Grid g = maze()) : grid(std::move(g)), planner(makePlanner(id)) {
     planner->reset({&grid, kMazeStart, kMazeGoal, {}});
     planner->run();
     path = planner->path();
@@ -172,6 +195,28 @@ TEST_CASE("snapshot: light theme with legend", "[render][snapshot]") {
   auto gl = makeContext();
   SolvedMaze m("astar");
   requireMatches("light_theme_legend", draw(*gl, {&m.scene}, styleFor(*gl, render::Theme::light()), true));
+}
+
+TEST_CASE("snapshot: weighted terrain on the ramp with its letters in the legend", "[render][snapshot]") {
+  // Bigger than the others, so the legend (with the terrain letters) fits under the grid.
+  auto gl = makeContext(384);
+  const Grid grid = terrainMaze();
+  REQUIRE(!grid.unitCosts());
+  // A* part way: searched cells in the search colours, the others on the ramp, numbers on both.
+  std::unique_ptr<Planner> astar = makePlanner("astar");
+  astar->reset({&grid, kMazeStart, kMazeGoal, {}});
+  for (int i = 0; i < 9; ++i) astar->step();
+  REQUIRE(astar->status() == Status::Searching);
+  render::GridScene scene;
+  scene.world = &grid;
+  scene.planner = astar.get();
+  scene.start = kMazeStart;
+  scene.goal = kMazeGoal;
+  scene.title = "A* on terrain";
+  const TerrainCosts letters = terrainLetters();
+  scene.terrainLetters = &letters;  // the legend names the map's letters
+  requireMatches("terrain_legend", draw(*gl, {&scene}, styleFor(*gl), true));
+  requireMatches("terrain_light_legend", draw(*gl, {&scene}, styleFor(*gl, render::Theme::light()), true));
 }
 
 TEST_CASE("snapshot: drawing the same scene twice gives the same pixels", "[render][snapshot]") {
