@@ -179,3 +179,33 @@ TEST_CASE("a grid replacement of a terrain map undoes to the same costs") {
   for (Cell c = 0; c < g.cellCount(); ++c) REQUIRE(now.cost(c) == g.cost(c));
   CHECK(GridSnapshot(Grid(2048, 2048)).bytes() == 2048 * 2048 / 8);  // unit costs: bits only
 }
+
+TEST_CASE("a stroke over terrain keeps each cell's cost: undo gives the terrain back, not plain ground") {
+  Grid g(6, 1);
+  g.setCost(1, 5);
+  g.setCost(2, 3);
+  EditHistory h;
+  h.begin("paint");
+  for (Cell c = 0; c < 3; ++c) {
+    h.recordCost(c, g.cost(c), 0);
+    g.setCost(c, 0);
+  }
+  h.recordCost(4, g.cost(4), 7);  // a terrain brush cell in the same stroke
+  g.setCost(4, 7);
+  REQUIRE(h.commit());
+  const auto e = h.undo();
+  REQUIRE(e);
+  CHECK(applyEdit(*e, EditSide::Before, g).size() == 4);
+  CHECK(g.cost(0) == 1);
+  CHECK(g.cost(1) == 5);
+  CHECK(g.cost(2) == 3);
+  CHECK(g.cost(4) == 1);
+  applyEdit(*e, EditSide::After, g);
+  CHECK(g.blocked(1));
+  CHECK(g.cost(4) == 7);
+  // A cell painted and painted back within the stroke is no change.
+  h.begin("paint");
+  h.recordCost(5, 1, 4);
+  h.recordCost(5, 4, 1);
+  REQUIRE_FALSE(h.commit());
+}

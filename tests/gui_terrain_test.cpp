@@ -166,6 +166,13 @@ TEST_CASE("a map with terrain saves .map and .costs together and opens again the
   REQUIRE(h.app().document().costs.costOf('f') == 4);
   REQUIRE(h.app().document().start == Point{1, 1});
 
+  // The table window lists the letters with their cell counts.
+  h.app().showTerrainWindow(true);
+  h.frames(3);
+  ImGuiWindow* table = ImGui::FindWindowByName("Terrain costs");
+  REQUIRE(table);
+  REQUIRE(table->Active);
+
   // The table: f costs 6 now; its cells follow, undo takes them back.
   REQUIRE(h.app().setLetterCost('f', 6));
   REQUIRE(h.app().document().grid.cost(Point{5, 4}) == 6);

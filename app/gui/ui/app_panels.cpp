@@ -348,7 +348,7 @@ void App::drawEditSection() {
     const int cost = doc_.costs.costOf(l);
     if (cost <= 0) continue;
     const std::string label = std::string(1, l) + " " + std::to_string(cost) + "##terrain" + std::to_string(shown);
-    if (shown++ % 5) ImGui::SameLine();
+    if (shown++ % 7) ImGui::SameLine();
     if (ImGui::Selectable(label.c_str(), tool_ == Tool::Terrain && l == terrainLetter_, 0,
                           ImVec2(ImGui::GetFontSize() * 2.6f, 0)))
       setTerrainLetter(l);

@@ -39,12 +39,13 @@ struct Theme {
   ImU32 cellText;      // numbers inside cells
   ImU32 cellTextBg;    // behind numbers, for contrast on coloured cells
   ImU32 legendBg;
-  // Weighted terrain (passable cells costing more than 1): a sequential sand
-  // ramp from `terrainLight` (the grid's cheapest such cost) through
-  // `terrainMid` to `terrainHeavy` (its dearest), lightness changing
-  // monotonically so it reads without colour vision. It stays clear of the
-  // plan colour (dark: yellow on darker sand; light: blue on pale sand) and
-  // of the saturated search colours, which win over it on searched cells.
+  // Weighted terrain (passable cells costing more than 1): a sequential
+  // olive-green ramp from `terrainLight` (the grid's cheapest such cost)
+  // through `terrainMid` to `terrainHeavy` (its dearest), lightness changing
+  // monotonically so it reads without colour vision (dark theme: heavier is
+  // lighter; light theme: darker). Muted and green, it stays apart from the
+  // search colours (blue open, ochre closed), which win over it on searched
+  // cells, and under the plan (yellow on dark olive; blue on pale green).
   ImU32 terrainLight;
   ImU32 terrainMid;
   ImU32 terrainHeavy;
