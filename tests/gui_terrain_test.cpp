@@ -272,3 +272,27 @@ TEST_CASE("painting terrain mid-run reaches the run's true world; planners that 
   REQUIRE(h.app().document().grid.unitCosts());
   REQUIRE(h.app().message().find("does not plan on weighted terrain") != std::string::npos);
 }
+
+TEST_CASE("unsaved terrain goes to the autosave with its letters and comes back on restore") {
+  const fs::path config = scratch("autosave-config");
+  Grid painted;
+  {
+    Harness h(1280, 800, config.string());
+    emptyGrid(h, 20, 12, {1, 1}, {18, 10});
+    REQUIRE(h.app().setTerrainLetter('m'));  // cost 6
+    h.drag({4, 4}, {9, 4});
+    painted = h.app().document().grid;
+    REQUIRE(!painted.unitCosts());
+  }  // shuts down: the autosave
+  REQUIRE(fs::exists(config / "autosave.map.costs"));
+  Harness h(1280, 800, config.string());
+  REQUIRE(h.app().autosaveOffered());
+  h.app().answerAutosave(true);
+  h.frame();
+  REQUIRE(h.app().document().grid == painted);
+  REQUIRE(h.app().document().costs.costOf('m') == 6);
+  REQUIRE(h.app().document().dirty);
+  REQUIRE(h.app().saveFile((config / "kept.map").string()));
+  REQUIRE(!fs::exists(config / "autosave.map.costs"));  // saved: the autosave and its costs are gone
+  REQUIRE(fs::exists(config / "kept.map.costs"));
+}
