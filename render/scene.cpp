@@ -54,7 +54,7 @@ std::string describeCell(const GridScene& scene, Point p) {
   s += scene.world->blocked(c) ? " blocked" : " free";
   if (!scene.world->blocked(c) && !scene.world->unitCosts()) {
     const int k = scene.world->cost(c);
-    const char letter = scene.terrainLetters ? scene.terrainLetters->letterFor(k) : lettersForGrid(*scene.world).letterFor(k);
+    const char letter = scene.terrainLetters ? scene.terrainLetters->letterFor(k) : '\0';
     s += " cost=" + std::to_string(k);
     if (letter) s += std::string(" '") + letter + "'";
   }

@@ -145,6 +145,23 @@ TEST_CASE("describeCell reports values, rhs and key, and inf", "[render]") {
   CHECK(describeCell(scene, {3, 0}).find("not sensed") != std::string::npos);
 }
 
+TEST_CASE("describeCell gives a terrain cell's cost and letter", "[render]") {
+  Grid grid(4, 1, Connectivity::Four);
+  grid.setCost(Point{1, 0}, 3);
+  TerrainCosts letters;
+  letters.set('.', 1);
+  letters.set('s', 3);
+  GridScene scene;
+  scene.world = &grid;
+  CHECK(describeCell(scene, {1, 0}) == "(1,0) free cost=3");
+  scene.terrainLetters = &letters;
+  CHECK(describeCell(scene, {1, 0}) == "(1,0) free cost=3 's'");
+  CHECK(describeCell(scene, {0, 0}) == "(0,0) free cost=1 '.'");
+  Grid unit(4, 1);
+  scene.world = &unit;
+  CHECK(describeCell(scene, {1, 0}) == "(1,0) free");  // unit costs: as before
+}
+
 TEST_CASE("cell colours: flags, unknown cells dimmed, belief differences dimmed", "[render]") {
   headless::OffscreenContext gl(64, 64);
   Grid world(4, 1, Connectivity::Four);

@@ -47,8 +47,8 @@ struct GridScene {
   // promise: recolour every frame. Unique across runs (see nextSceneRevision).
   uint64_t revision = 0;
 
-  // optional: the map letters of the terrain costs (legend, tooltips);
-  // nullptr = letters chosen by lettersForGrid.
+  // optional: the map letters of the terrain costs (legend, describeCell);
+  // nullptr = the legend takes lettersForGrid's, describeCell names none.
   const TerrainCosts* terrainLetters = nullptr;
 
   std::string title;              // pane title, e.g. the planner's display name
@@ -71,7 +71,8 @@ std::string describeFlags(const Planner& planner, uint8_t flags);
 std::string describeFlags(const PlannerInfo* info, uint8_t flags);
 
 // One line describing a cell for a hover tooltip, e.g.
-// "(3,4) g=2 h=5 f=7 rhs=2 key=[7;2] open".
+// "(3,4) g=2 h=5 f=7 rhs=2 key=[7;2] open"; on a grid with terrain a free
+// cell adds its cost and letter (scene.terrainLetters), "(3,4) free cost=3 's'".
 std::string describeCell(const GridScene& scene, Point p);
 
 }  // namespace replan::render
