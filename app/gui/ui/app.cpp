@@ -514,6 +514,15 @@ void App::setPresentation(bool on) {
   settings_.presentation = on;
   // The projected view is the grid: the controls make room (Tab brings them back).
   settings_.showControls = !on;
+  // Projectors wash dark themes out: presentation starts in the light theme
+  // (T still switches), and leaving it brings the theme from before back.
+  if (on) {
+    themeBeforePresentation_ = settings_.theme;
+    settings_.theme = "light";
+  } else if (!themeBeforePresentation_.empty()) {
+    settings_.theme = themeBeforePresentation_;
+    themeBeforePresentation_.clear();
+  }
 }
 void App::setTheme(const std::string& name) {
   if (render::themeByName(name)) settings_.theme = name;
@@ -543,10 +552,10 @@ void App::reportError(std::string m) {
 
 render::DrawStyle App::drawStyle() const {
   render::DrawStyle s;
-  const bool light = settings_.presentation || settings_.theme == "light";
-  s.theme = light ? render::Theme::light() : render::Theme::dark();
+  s.theme = settings_.theme == "light" ? render::Theme::light() : render::Theme::dark();
   const render::Fonts& f = settings_.presentation ? options_.largeFonts : options_.fonts;
   s.setFonts(f);
+  if (settings_.presentation) s.scale = kPresentationScale;  // cell numbers, markers and lines grow too
   s.showCellText = settings_.showNumbers;
   return s;
 }
@@ -569,6 +578,12 @@ render::GridScene App::sceneFor(const Pane& p) const {
 }
 
 void App::writePanesPng(const std::string& path) {
+  int w = 0, h = 0;
+  const std::vector<uint8_t> rgba = capturePanes(w, h);
+  writePngFile(path, rgba, w, h);
+}
+
+std::vector<uint8_t> App::capturePanes(int& width, int& height) {
   // The panes as laid out on screen (or 800x600 before the first frame), with the legend below.
   const render::DrawStyle style = drawStyle();
   render::Rect area = panesArea_;
@@ -585,7 +600,7 @@ void App::writePanesPng(const std::string& path) {
   if (panes_[0]->rect.width() > 16) {
     for (const auto& p : panes_) rects.push_back(p->rect);
   } else {
-    rects = layoutPanesFor(area, paneCount(), doc_.grid.width(), doc_.grid.height(), render::paneTitleHeight(style));
+    rects = render::layoutPanes(area, paneCount());
   }
   const ImVec2 shift(pad - area.min.x, pad - area.min.y);
   const auto rgba = captureDrawing(w, h, style.theme.background, [&](ImDrawList* dl) {
@@ -598,7 +613,9 @@ void App::writePanesPng(const std::string& path) {
     }
     render::drawLegend(dl, ImVec2(pad, area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style, legendKeys);
   });
-  writePngFile(path, rgba, w, h);
+  width = w;
+  height = h;
+  return rgba;
 }
 
 void App::captureRecordingFrame() {
@@ -606,16 +623,46 @@ void App::captureRecordingFrame() {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05d.png", recordFrame_);
   try {
-    writePanesPng((fs::path(recordDir_) / name).string());
+    if (recordingVideo_) {
+      int w = 0, h = 0;
+      const std::vector<uint8_t> rgba = capturePanes(w, h);
+      if (!recordVideo_) {  // the first frame's size is the video's; later frames are scaled to it
+        video::VideoOptions options;
+        options.fps = std::clamp(static_cast<int>(std::lround(settings_.speed)), video::VideoWriter::kMinFps,
+                                 video::VideoWriter::kMaxGifFps);  // plays at the speed it was watched
+        recordVideo_ = std::make_unique<video::VideoWriter>(recordDir_, w, h, options);
+      }
+      recordVideo_->addFrame(rgba.data(), w, h);
+    } else {
+      writePanesPng((fs::path(recordDir_) / name).string());
+    }
     ++recordFrame_;
   } catch (const std::exception& e) {
     recording_ = false;
+    recordVideo_.reset();  // removes its unfinished file
     reportError("recording stopped after " + std::to_string(recordFrame_) + " frames: " + e.what());
   }
 }
 
 void App::startRecording(const std::string& dir) {
   std::error_code ec;
+  if (video::formatForPath(dir) && !fs::is_directory(dir, ec)) {
+    const fs::path parent = fs::absolute(dir, ec).parent_path();
+    if (!fs::is_directory(parent, ec)) {
+      reportError("cannot record into " + dir + ": " + parent.string() + " is not a folder");
+      return;
+    }
+    recordDir_ = dir;
+    settings_.recordDir = parent.string();
+    recording_ = true;
+    recordingVideo_ = true;
+    recordVideo_.reset();
+    recordFrame_ = 0;
+    setMessage("recording into " + dir + " (one frame per step; written when the recording stops)");
+    captureRecordingFrame();
+    return;
+  }
+  recordingVideo_ = false;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) {
     reportError("cannot record into " + dir + (ec ? ": " + ec.message() : ": not a folder"));
@@ -632,6 +679,16 @@ void App::startRecording(const std::string& dir) {
 void App::stopRecording() {
   if (!recording_) return;
   recording_ = false;
+  if (recordingVideo_) {
+    try {
+      if (recordVideo_) recordVideo_->finish();
+      recordVideo_.reset();
+    } catch (const std::exception& e) {
+      recordVideo_.reset();
+      reportError("recording failed: " + std::string(e.what()) + " (" + recordDir_ + " not written)");
+      return;
+    }
+  }
   inform("recorded " + std::to_string(recordFrame_) + " frames into " + recordDir_);
 }
 
