@@ -109,7 +109,7 @@ TEST_CASE("terrain cells are drawn on the theme's ramp, the legend lists letter 
   emptyGrid(h, 20, 12, {0, 0}, {19, 11});
   REQUIRE(h.app().setTerrainLetter('g'));  // cost 2
   h.drag({2, 2}, {4, 2});
-  REQUIRE(h.app().setTerrainLetter('r'));  // cost 7
+  REQUIRE(h.app().setTerrainLetter('w'));  // cost 7
   h.drag({2, 6}, {4, 6});
   h.moveTo(h.cellCenter({3, 6}));
   h.frames(2);
@@ -130,9 +130,9 @@ TEST_CASE("terrain cells are drawn on the theme's ramp, the legend lists letter 
   std::vector<std::string> labels;
   for (const render::LegendEntry& e : render::legendEntries(th, keys)) labels.push_back(e.label);
   REQUIRE(std::find(labels.begin(), labels.end(), "g 2") != labels.end());
-  REQUIRE(std::find(labels.begin(), labels.end(), "r 7") != labels.end());
+  REQUIRE(std::find(labels.begin(), labels.end(), "w 7") != labels.end());
 
-  REQUIRE(h.app().hoverText(0, {3, 6}) == "(3,6)  free, cost 7 'r'");
+  REQUIRE(h.app().hoverText(0, {3, 6}) == "(3,6)  free, cost 7 'w'");
   REQUIRE(h.app().hoverText(0, {10, 9}) == "(10,9)  free, cost 1 '.'");
   ImGuiWindow* tip = ImGui::FindWindowByName("##Tooltip_00");
   REQUIRE(tip);
@@ -142,19 +142,19 @@ TEST_CASE("terrain cells are drawn on the theme's ramp, the legend lists letter 
 TEST_CASE("a map with terrain saves .map and .costs together and opens again the same, table edits are undoable") {
   Harness h;
   emptyGrid(h, 20, 12, {1, 1}, {18, 10});
-  REQUIRE(h.app().setTerrainLetter('f'));  // cost 4
+  REQUIRE(h.app().setTerrainLetter('m'));  // cost 4
   h.drag({5, 2}, {5, 9});
   h.app().setTool(ui::Tool::Wall);
   h.drag({9, 2}, {9, 9});
   const fs::path dir = scratch("roundtrip");
-  const fs::path file = dir / "forest.map";
+  const fs::path file = dir / "mud.map";
   REQUIRE(h.app().saveFile(file.string()));
   REQUIRE(!h.app().document().dirty);
   const fs::path costs = ui::costsSidecarPath(file.string());
   REQUIRE(h.app().document().costsPath == costs.string());
-  REQUIRE(slurp(costs).find("f 4\n") != std::string::npos);
+  REQUIRE(slurp(costs).find("m 4\n") != std::string::npos);
   const std::string mapText = slurp(file);
-  REQUIRE(mapText.find("\n.....f...@..........\n") != std::string::npos);
+  REQUIRE(mapText.find("\n.....m...@..........\n") != std::string::npos);
   // The files read back by the core's reader give the same grid.
   const Grid saved = h.app().document().grid;
   REQUIRE(loadMap(file.string(), costs.string()) == saved);
@@ -163,7 +163,7 @@ TEST_CASE("a map with terrain saves .map and .costs together and opens again the
   REQUIRE(h.app().openFile(file.string()));
   REQUIRE(h.app().document().grid == saved);
   REQUIRE(h.app().document().costsPath == costs.string());
-  REQUIRE(h.app().document().costs.costOf('f') == 4);
+  REQUIRE(h.app().document().costs.costOf('m') == 4);
   REQUIRE(h.app().document().start == Point{1, 1});
 
   // The table window lists the letters with their cell counts.
@@ -173,17 +173,17 @@ TEST_CASE("a map with terrain saves .map and .costs together and opens again the
   REQUIRE(table);
   REQUIRE(table->Active);
 
-  // The table: f costs 6 now; its cells follow, undo takes them back.
-  REQUIRE(h.app().setLetterCost('f', 6));
+  // The table: m costs 6 now; its cells follow, undo takes them back.
+  REQUIRE(h.app().setLetterCost('m', 6));
   REQUIRE(h.app().document().grid.cost(Point{5, 4}) == 6);
   REQUIRE(h.app().document().dirty);
   h.key('Z', true);
   REQUIRE(h.app().document().grid.cost(Point{5, 4}) == 4);
 
   // Saving again writes both files; nothing else is left beside them.
-  REQUIRE(h.app().setLetterCost('f', 5));
+  REQUIRE(h.app().setLetterCost('m', 5));
   REQUIRE(h.app().saveFile(file.string()));
-  REQUIRE(slurp(costs).find("f 5\n") != std::string::npos);
+  REQUIRE(slurp(costs).find("m 5\n") != std::string::npos);
   REQUIRE(loadMap(file.string(), costs.string()).cost(Point{5, 4}) == 5);
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
@@ -239,7 +239,7 @@ TEST_CASE("painting terrain mid-run reaches the run's true world; planners that 
   REQUIRE(nav);
   REQUIRE(nav->moves() == 1);
   const uint64_t searches = h.app().pane(0).result().searches;
-  REQUIRE(h.app().setTerrainLetter('r'));  // cost 7, across the plan
+  REQUIRE(h.app().setTerrainLetter('w'));  // cost 7, across the plan
   h.drag({10, 1}, {10, 9});
   REQUIRE(nav->trueWorld().cost(Point{10, 5}) == 7);
   REQUIRE(nav->belief().cost(Point{10, 5}) == 7);  // known world: told at once
@@ -279,7 +279,7 @@ TEST_CASE("unsaved terrain goes to the autosave with its letters and comes back 
   {
     Harness h(1280, 800, config.string());
     emptyGrid(h, 20, 12, {1, 1}, {18, 10});
-    REQUIRE(h.app().setTerrainLetter('m'));  // cost 6
+    REQUIRE(h.app().setTerrainLetter('w'));  // cost 7
     h.drag({4, 4}, {9, 4});
     painted = h.app().document().grid;
     REQUIRE(!painted.unitCosts());
@@ -290,7 +290,7 @@ TEST_CASE("unsaved terrain goes to the autosave with its letters and comes back 
   h.app().answerAutosave(true);
   h.frame();
   REQUIRE(h.app().document().grid == painted);
-  REQUIRE(h.app().document().costs.costOf('m') == 6);
+  REQUIRE(h.app().document().costs.costOf('w') == 7);
   REQUIRE(h.app().document().dirty);
   REQUIRE(h.app().saveFile((config / "kept.map").string()));
   REQUIRE(!fs::exists(config / "autosave.map.costs"));  // saved: the autosave and its costs are gone

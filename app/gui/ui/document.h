@@ -10,6 +10,7 @@
 #include <string>
 
 #include "replan/edit_history.h"
+#include "replan/generators.h"
 #include "replan/grid.h"
 #include "replan/terrain_costs.h"
 
@@ -24,7 +25,8 @@ struct Document {
   // Weighted terrain: the map letters of the costs (what the map was read
   // with, else the default palette) and the costs file it was read from or
   // is saved to (empty: none yet; a map with terrain then saves to
-  // costsSidecarPath). The terrain brush paints these letters.
+  // costsSidecarPath). The terrain brush paints these letters (by default
+  // the letters `replan-cli paint-terrain` writes).
   TerrainCosts costs = defaultTerrainPalette();
   std::string costsPath;
   bool dirty = false;
