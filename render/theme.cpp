@@ -58,6 +58,9 @@ Theme Theme::dark() {
   t.cellText = IM_COL32(0xFF, 0xFF, 0xFF, 0xFF);
   t.cellTextBg = IM_COL32(0x00, 0x00, 0x00, 0x60);
   t.legendBg = IM_COL32(0x24, 0x26, 0x2B, 0xFF);
+  t.terrainLight = IM_COL32(0x4C, 0x60, 0x44, 0xFF);
+  t.terrainMid = IM_COL32(0x5C, 0x74, 0x4A, 0xFF);
+  t.terrainHeavy = IM_COL32(0x70, 0x8A, 0x50, 0xFF);
   return t;
 }
 
@@ -91,7 +94,16 @@ Theme Theme::light() {
   t.cellText = IM_COL32(0x00, 0x00, 0x00, 0xFF);
   t.cellTextBg = IM_COL32(0xFF, 0xFF, 0xFF, 0x80);
   t.legendBg = IM_COL32(0xF2, 0xF2, 0xF2, 0xFF);
+  t.terrainLight = IM_COL32(0xE6, 0xEF, 0xD2, 0xFF);
+  t.terrainMid = IM_COL32(0xC9, 0xDA, 0xA8, 0xFF);
+  t.terrainHeavy = IM_COL32(0xA4, 0xBF, 0x7C, 0xFF);
   return t;
+}
+
+ImU32 terrainColor(const Theme& th, int cost, int lo, int hi) {
+  if (cost <= 1) return th.freeCell;
+  const float t = hi > lo ? std::clamp(static_cast<float>(cost - lo) / static_cast<float>(hi - lo), 0.0f, 1.0f) : 0.0f;
+  return t < 0.5f ? mix(th.terrainLight, th.terrainMid, t * 2.0f) : mix(th.terrainMid, th.terrainHeavy, t * 2.0f - 1.0f);
 }
 
 namespace {

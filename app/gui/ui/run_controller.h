@@ -70,6 +70,7 @@ class RunController {
   bool wouldRefuse(Point p) const { return session_ && session_->wouldRefuse(p); }
   // Changes the run's true world (known world: the planner is told at once).
   void setTrueCell(Point p, bool blocked);
+  // The same for a terrain cost (0 = blocked): Navigator::setTrueCost.
   void setTrueCost(Point p, uint8_t cost);
   // The goal moved mid-run: the agent stays, keeps what it knows, and searches
   // anew toward g (a finished run continues). False if the run refuses.

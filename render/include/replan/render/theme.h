@@ -39,11 +39,24 @@ struct Theme {
   ImU32 cellText;      // numbers inside cells
   ImU32 cellTextBg;    // behind numbers, for contrast on coloured cells
   ImU32 legendBg;
+  // Weighted terrain (passable cells costing more than 1): a sequential
+  // olive-green ramp from `terrainLight` (the grid's cheapest such cost)
+  // through `terrainMid` to `terrainHeavy` (its dearest), lightness changing
+  // monotonically so it reads without colour vision (dark theme: heavier is
+  // lighter; light theme: darker). Muted and green, it stays apart from the
+  // search colours (blue open, ochre closed), which win over it on searched
+  // cells, and under the plan (yellow on dark olive; blue on pale green).
+  ImU32 terrainLight;
+  ImU32 terrainMid;
+  ImU32 terrainHeavy;
 
   static Theme dark();
   static Theme light();  // high contrast, for projectors
 };
 
+// The colour of a passable cell costing `cost` on a grid whose costs above 1
+// span lo..hi (cost 1: theme.freeCell).
+ImU32 terrainColor(const Theme& theme, int cost, int lo, int hi);
 // WCAG 2 relative luminance of an sRGB colour (alpha ignored), 0 to 1.
 float relativeLuminance(ImU32 c);
 // WCAG 2 contrast ratio, 1 to 21 (3 is the minimum for graphics and large text).
