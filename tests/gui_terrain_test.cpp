@@ -1,8 +1,8 @@
 // Weighted terrain in the GUI: the terrain brush (H) paints and erases like
 // walls with the same undo, also mid-run (the run's true world changes);
 // cells, legend and tooltip show the costs; File > Terrain costs loads and
-// edits the table; the map and its costs file are saved and opened together;
-// planners that ignore terrain are refused on it. Driven like gui_ui_test.
+// edits the table; the map and its costs file are saved and opened together.
+// Driven like gui_ui_test.
 #include <catch2/catch.hpp>
 #include <imgui_internal.h>
 
@@ -55,13 +55,6 @@ int costIn(const Grid& g, int x0, int x1, int y, int cost) {
   int n = 0;
   for (int x = x0; x <= x1; ++x) n += g.cost(Point{x, y}) == cost;
   return n;
-}
-
-// A registered planner that does not plan on weighted terrain, if there is one.
-const PlannerInfo* terrainBlindPlanner() {
-  for (const PlannerInfo& info : plannerRegistry())
-    if (!info.runsOnTerrain() && info.supports(Connectivity::Eight)) return &info;
-  return nullptr;
 }
 
 }  // namespace
@@ -228,7 +221,7 @@ TEST_CASE("a costs file is loaded for the map; letters it lacks and bad lines ar
   REQUIRE(h.app().document().grid == before);
 }
 
-TEST_CASE("painting terrain mid-run reaches the run's true world; planners that ignore terrain are refused on it") {
+TEST_CASE("painting terrain mid-run reaches the run's true world") {
   Harness h;
   emptyGrid(h, 20, 12, {1, 5}, {18, 5});
   h.app().setPanePlanner(0, "astar");
@@ -249,28 +242,6 @@ TEST_CASE("painting terrain mid-run reaches the run's true world; planners that 
   h.key('Y', true);
   REQUIRE(nav->trueWorld().cost(Point{10, 5}) == 7);
 
-  const PlannerInfo* blind = terrainBlindPlanner();
-  if (!blind) return;  // every registered planner plans on terrain
-  h.app().resetRun();
-  h.app().setPanePlanner(0, blind->id);
-  h.key('N');  // the grid has terrain: refused, with the reason
-  REQUIRE(!h.app().pane(0).active());
-  REQUIRE(h.app().message().find("does not plan on weighted terrain") != std::string::npos);
-  // PageDown never lands on it while the grid has terrain.
-  for (int i = 0; i < static_cast<int>(plannerRegistry().size()) + 1; ++i) {
-    h.app().cyclePlanner(+1);
-    REQUIRE(findPlanner(h.app().pane(0).config().plannerId)->runsOnTerrain());
-  }
-  // On a unit grid it runs, but terrain painted during its run is refused.
-  h.app().newGrid({GeneratorKind::Empty, 20, 12, 1});
-  h.app().setPanePlanner(0, blind->id);
-  h.frames(2);
-  h.key('N');
-  REQUIRE(h.app().pane(0).active());
-  REQUIRE(h.app().setTerrainLetter('g'));
-  h.drag({10, 1}, {10, 3});
-  REQUIRE(h.app().document().grid.unitCosts());
-  REQUIRE(h.app().message().find("does not plan on weighted terrain") != std::string::npos);
 }
 
 TEST_CASE("unsaved terrain goes to the autosave with its letters and comes back on restore") {

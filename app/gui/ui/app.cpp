@@ -27,13 +27,6 @@ constexpr size_t kMaxMessages = 500;
 std::string pointText(Point p) { return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; }
 }  // namespace
 
-std::string plannersOnTerrainText() {
-  std::string ids;
-  for (const PlannerInfo& info : plannerRegistry())
-    if (info.runsOnTerrain()) ids += (ids.empty() ? "" : ", ") + info.id;
-  return "planners that do: " + ids;
-}
-
 App::App(AppOptions options) : options_(std::move(options)) {
   configDir_ = options_.configDir.empty() ? defaultConfigDir() : options_.configDir;
   std::string settingsProblem;
@@ -87,14 +80,6 @@ bool App::allDone() const {
 
 void App::startRuns() {
   for (auto& p : panes_) {
-    const PlannerInfo* info = p->run.info();
-    if (!doc_.grid.unitCosts() && info && !info->runsOnTerrain()) {
-      // As the CLI refuses --costs for it: its costs would be wrong on this grid.
-      p->run.stop();
-      setMessage("cannot start " + info->name + ": it does not plan on weighted terrain (" + plannersOnTerrainText() +
-                 ")");
-      continue;
-    }
     if (!p->run.start(doc_.grid, doc_.start, doc_.goal))
       setMessage("cannot start " + p->run.displayName() + ": " + p->run.error());
   }
@@ -210,22 +195,9 @@ bool App::canBlock(Point p) const {
   return std::none_of(panes_.begin(), panes_.end(), [&](const auto& pane) { return pane->run.wouldRefuse(p); });
 }
 
-std::string App::terrainRefusal() const {
-  for (const auto& pane : panes_) {
-    const PlannerInfo* info = pane->run.info();
-    if (pane->run.active() && info && !info->runsOnTerrain())
-      return "terrain not painted: " + info->name + " does not plan on weighted terrain (reset the run or pick a planner that does)";
-  }
-  return "";
-}
-
 void App::setCell(Point p, uint8_t cost) {
   if (!doc_.grid.inBounds(p) || doc_.grid.cost(p) == cost) return;
   if (cost == 0 && !canBlock(p)) return;
-  if (cost > 1 && !terrainRefusal().empty()) {
-    strokeRefused_ = true;
-    return;
-  }
   const Cell c = doc_.grid.index(p);
   doc_.history.recordCost(c, doc_.grid.cost(c), cost);
   doc_.grid.setCost(c, cost);
@@ -257,12 +229,8 @@ void App::paintLine(Point from, Point to, uint8_t cost) {
 
 void App::endStroke() {
   const bool erase = drag_ == Drag::Erase;
-  const bool refused = std::exchange(strokeRefused_, false);
   if (!doc_.history.inStroke()) return;
-  if (!doc_.history.commit()) {
-    if (refused) setMessage(terrainRefusal());
-    return;
-  }
+  if (!doc_.history.commit()) return;
   noteDroppedHistory();
   const size_t n = doc_.history.peekUndo()->cells.size();
   std::string line = std::string(erase ? "erased " : "painted ") + std::to_string(n) + (n == 1 ? " cell" : " cells");

@@ -52,7 +52,6 @@ enum class Tool : uint8_t { Wall, Erase, Terrain };
 // dynamic, registry order within each group. The PageUp/PageDown keys cycle in it.
 std::vector<const PlannerInfo*> plannersInMenuOrder();
 // "planners that do: astar, dijkstra, ..." (those that run on weighted terrain), for refusals.
-std::string plannersOnTerrainText();
 
 class App {
  public:
@@ -221,7 +220,6 @@ class App {
   double stepBudgetMillis() const;
   bool canBlock(Point p) const;
   // Why a cost above 1 cannot be painted now ("" = it can): a run whose planner ignores terrain.
-  std::string terrainRefusal() const;
   void setCell(Point p, uint8_t cost);
   void paintBrush(Point center, uint8_t cost);
   void paintLine(Point from, Point to, uint8_t cost);
@@ -327,7 +325,6 @@ class App {
   Tool tool_ = Tool::Wall;
   char terrainLetter_ = 'g';
   uint8_t strokeCost_ = 0;         // what the stroke being dragged paints (0 = wall)
-  bool strokeRefused_ = false;     // a cell of it was refused (terrainRefusal)
   bool showTerrain_ = false;
   char newLetter_[2] = {0, 0};     // the terrain window's "add a letter" fields
   int newLetterCost_ = 2;

@@ -154,10 +154,9 @@ void App::cyclePlanner(int direction) {
   for (int i = 0; i < n; ++i)
     if (order[static_cast<size_t>(i)]->id == current) at = i;
   const Connectivity conn = doc_.grid.connectivity();
-  const bool terrain = !doc_.grid.unitCosts();
   for (int k = 1; k <= n; ++k) {
     const PlannerInfo& info = *order[static_cast<size_t>(((at + direction * k) % n + n) % n)];
-    if (!info.supports(conn) || (terrain && !info.runsOnTerrain())) continue;
+    if (!info.supports(conn)) continue;
     const std::string where = paneCount() > 1 ? "pane " + std::to_string(selected_ + 1) + ": " : "planner: ";
     if (info.id == current) {
       setMessage(where + "no other planner runs on this grid");

@@ -52,9 +52,7 @@ void plannerTooltip(const PlannerInfo& info, Connectivity grid, bool terrain = f
   if (!info.summary.empty()) ImGui::TextUnformatted(info.summary.c_str());
   ImGui::TextDisabled("%s", optimalityText(info).c_str());
   if (!info.supports(grid)) ImGui::TextUnformatted("Needs 8-connected grids: set Moves to 8 to use it.");
-  if (terrain && !info.runsOnTerrain())
-    ImGui::TextUnformatted("Does not plan on weighted terrain: this grid has terrain costs.");
-  else if (terrain && info.has(kCapCostBlind))
+  if (terrain && info.has(kCapCostBlind))
     ImGui::TextUnformatted("Ignores the terrain costs (fewest moves); the path is priced by the terrain.");
   ImGui::PopTextWrapPos();
   ImGui::EndTooltip();
@@ -208,10 +206,7 @@ void App::drawPlannerSection() {
     RunController& run = pane(i);
     const std::string label = paneCount() == 1 ? "Planner" : "Pane " + std::to_string(i + 1);
     const bool terrain = !doc_.grid.unitCosts();
-    const PlannerInfo* current = run.info();
-    const std::string shown =
-        run.displayName() + (terrain && current && !current->runsOnTerrain() ? " (no terrain)" : "");
-    const bool comboOpen = ImGui::BeginCombo(label.c_str(), shown.c_str());
+    const bool comboOpen = ImGui::BeginCombo(label.c_str(), run.displayName().c_str());
     if (!comboOpen && ImGui::IsItemHovered())
       if (const PlannerInfo* info = run.info()) plannerTooltip(*info, doc_.grid.connectivity(), terrain);
     if (comboOpen) {
@@ -223,9 +218,8 @@ void App::drawPlannerSection() {
           ImGui::TextDisabled(info->kind == PlannerKind::Static ? "classic" : "dynamic (the paper)");
         }
         // A planner that cannot run on this grid is shown, disabled, with the reason.
-        const bool usable = info->supports(doc_.grid.connectivity()) && (!terrain || info->runsOnTerrain());
-        const std::string name = info->name + (terrain && !info->runsOnTerrain() ? " (no terrain)" : "");
-        if (ImGui::Selectable(name.c_str(), info->id == run.config().plannerId,
+        const bool usable = info->supports(doc_.grid.connectivity());
+        if (ImGui::Selectable(info->name.c_str(), info->id == run.config().plannerId,
                               usable ? ImGuiSelectableFlags_None : ImGuiSelectableFlags_Disabled))
           setPanePlanner(i, info->id);
         if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))

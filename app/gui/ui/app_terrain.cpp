@@ -70,10 +70,6 @@ bool App::setLetterCost(char letter, int cost) {
   }
   const int old = doc_.costs.costOf(letter);
   if (old == cost) return true;
-  if (cost > 1 && !terrainRefusal().empty()) {
-    setMessage(terrainRefusal());
-    return false;
-  }
   TerrainCosts next = doc_.costs;
   next.set(letter, static_cast<uint8_t>(cost));
   // The cells drawn with this letter (the first letter of their cost) take the new cost.

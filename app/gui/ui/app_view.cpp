@@ -172,7 +172,6 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
         strokeCost_ = drag_ == Drag::Erase                       ? 1
                       : tool_ == Tool::Terrain && terrain > 0 ? static_cast<uint8_t>(terrain)
                                                                  : 0;
-        strokeRefused_ = false;
         doc_.history.begin(drag_ == Drag::Erase ? "erase" : strokeCost_ > 1 ? "paint terrain" : "paint");
         paintBrush(*cell, strokeCost_);
         lastCell_ = *cell;
