@@ -346,3 +346,19 @@ TEST_CASE("setTrueCost: a known-world navigator hears of a dearer and a cheaper 
     REQUIRE(r.cost == Approx(6 + 49));  // through one dear cell: (1+50)/2 twice
   }
 }
+
+TEST_CASE("in the unknown world, unsensed cells are believed free at the map's lowest cost") {
+  Grid g(9, 5, Connectivity::Eight);
+  for (Cell c = 0; c < g.cellCount(); ++c) g.setCost(c, 3);
+  g.setCost(Point{8, 0}, 9);
+  g.setBlocked(Point{6, 3}, true);
+  auto p = makePlanner("dstar-lite");
+  Navigator nav(g, {0, 0}, {8, 4}, *p);
+  REQUIRE(nav.belief().cost(Point{8, 0}) == 3);  // not sensed yet: the lowest cost, not its 9
+  REQUIRE(nav.belief().cost(Point{6, 3}) == 3);  // nor the wall
+  REQUIRE(nav.belief().cost(Point{1, 1}) == 3);  // sensed
+  const NavigationResult r = nav.run();
+  REQUIRE(r.reached);
+  REQUIRE(r.cost >= terrain_oracle::shortestCost(g, {0, 0}, {8, 4}) - 1e-9);
+  REQUIRE(nav.belief().cost(Point{6, 3}) == 0);  // sensed on the way
+}

@@ -66,7 +66,9 @@ Navigator::Navigator(const Grid& trueWorld, Point start, Point goal, Planner& pl
   sensed_.assign(static_cast<size_t>(world_.cellCount()), options_.knownWorld ? 1 : 0);
   trail_.push_back(world_.index(start));
   if (!options_.knownWorld) {
-    belief_.clear();  // free-space assumption
+    belief_.clear();  // free-space assumption, at the map's lowest cost on terrain
+    if (const uint8_t lowest = world_.minCost(); lowest > 1)
+      for (Cell c = 0; c < belief_.cellCount(); ++c) belief_.setCost(c, lowest);
     for (Cell c : sense()) belief_.setCost(c, world_.cost(c));
   }
   const Problem problem{&belief_, start_, goal_, search_};

@@ -5,8 +5,8 @@
 // when a sensed cell differs from its belief it updates the belief, tells the
 // planner (cellsChanged) and lets it repair (LPA*, D* Lite) or search again
 // (the others, when the change invalidates or may shorten the plan).
-// On weighted terrain unknown cells are believed free at cost 1 (never dearer
-// than the truth) and sensing learns each cell's cost: a sensed cost that
+// On weighted terrain unknown cells are believed free at the map's lowest cost
+// (never dearer than the truth when the run starts) and sensing learns each cell's cost: a sensed cost that
 // differs from the belief is a change like a wall (a passable one may shorten
 // the plan, so the others search again).
 //
