@@ -69,8 +69,8 @@ int cmdNavigate(int argc, char** argv) {
       "searches: the first search plus every replan/repair; millis: wall time inside the planner.\n"
       "The exit code is 0 whenever the run finished, whatever reached says; a bad start or goal, or a planner\n"
       "that needs the other connectivity, is exit 2. With --costs the map's letters take the file's costs: the agent\n"
-      "believes unknown cells cost the map's lowest cost and learns each cell's cost when it senses it; cost is then the weighted\n"
-      "length.");
+      "believes unknown cells cost the map's lowest cost and learns each cell's cost when it senses it; cost is\n"
+      "then the weighted length.");
   return runCommand(args, argc, argv, [&] {
     requireOneQuerySource(args);
     const PlannerInfo& info = plannerById(args.str("planner"));
