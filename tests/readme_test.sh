@@ -28,6 +28,18 @@ while IFS= read -r cmd; do
     exit 1
   fi
 done <commands.txt
+# The lesson example (```toml blocks) must be a valid lesson.
+awk '/^```toml/ { inblock = 1; next } /^```/ { inblock = 0 } inblock' "$repo/README.md" >example.lesson
+if [ ! -s example.lesson ]; then
+  echo "README.md has no \`\`\`toml lesson example" >&2
+  exit 1
+fi
+if ! build/app/replan-cli lesson --check example.lesson >out.txt 2>err.txt; then
+  echo "FAILED: the README's lesson example" >&2
+  cat err.txt >&2
+  exit 1
+fi
+echo "== the README's lesson example is a valid lesson"
 if [ "$n" -lt 8 ]; then
   echo "found only $n replan-cli commands in README.md code blocks" >&2
   exit 1

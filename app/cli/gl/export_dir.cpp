@@ -34,21 +34,6 @@ fs::path makeSibling(const fs::path& target, const char* tag) {
   }
 }
 
-// Staging folders `.<name>.partial-PID-N` of exports whose process is gone
-// (killed mid-export): the target never depended on them, so they go.
-void removeStaleStaging(const fs::path& target) {
-  const std::string prefix = "." + target.filename().string() + ".partial-";
-  std::error_code ec;
-  for (const fs::directory_entry& e : fs::directory_iterator(target.parent_path(), ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-      std::error_code removeError;
-      fs::remove_all(e.path(), removeError);
-    }
-  }
-}
 
 bool isSameOrInside(const fs::path& inner, const fs::path& outer) {
   auto i = inner.begin();
@@ -58,6 +43,19 @@ bool isSameOrInside(const fs::path& inner, const fs::path& outer) {
 }
 
 }  // namespace
+
+void removeLeftoversOfGoneProcesses(const fs::path& dir, const std::string& prefix) {
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code removeError;
+      fs::remove_all(e.path(), removeError);
+    }
+  }
+}
 
 ExportDir::ExportDir(fs::path target, fs::path staging) : target_(std::move(target)), staging_(std::move(staging)) {}
 
@@ -102,7 +100,8 @@ ExportDir ExportDir::prepare(const std::string& option, const std::string& targe
   }
   fs::create_directories(abs.parent_path(), ec);
   if (ec) throw ArgError(shown + ": cannot create " + abs.parent_path().string() + ": " + ec.message());
-  removeStaleStaging(abs);
+  // Staging folders `.<name>.partial-PID-N` of killed exports: the target never depended on them.
+  removeLeftoversOfGoneProcesses(abs.parent_path(), "." + abs.filename().string() + ".partial-");
   ExportDir out(abs, makeSibling(abs, "partial"));
   if (st.st_mode) ::chmod(out.staging_.c_str(), st.st_mode & 07777);  // the replaced folder's permissions
   return out;

@@ -49,4 +49,8 @@ class ExportDir {
   bool committed_ = false;
 };
 
+// Removes the entries of `dir` named PREFIX + PID + ... whose process PID is
+// gone (files or folders a killed export left behind); errors are ignored.
+void removeLeftoversOfGoneProcesses(const std::filesystem::path& dir, const std::string& prefix);
+
 }  // namespace replan::cli

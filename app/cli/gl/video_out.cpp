@@ -1,35 +1,13 @@
 #include "video_out.h"
 
-#include <signal.h>
-
-#include <cerrno>
-#include <cstdlib>
 #include <system_error>
 
 #include "args.h"
+#include "export_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace replan::cli {
-
-namespace {
-
-// Temporary files `<name>.tmp.PID.N` of exports whose process is gone (killed mid-export).
-void removeStaleTemps(const fs::path& target) {
-  const std::string prefix = target.filename().string() + ".tmp.";
-  std::error_code ec;
-  for (const fs::directory_entry& e : fs::directory_iterator(target.parent_path(), ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-      std::error_code removeError;
-      fs::remove(e.path(), removeError);
-    }
-  }
-}
-
-}  // namespace
 
 std::optional<video::Format> videoFormatOfOut(const std::string& option, const std::string& target) {
   std::error_code ec;
@@ -51,7 +29,8 @@ fs::path prepareVideoFile(const std::string& option, const std::string& target) 
   if (fs::exists(st) && !fs::is_regular_file(st)) throw ArgError(shown + ": exists and is not a regular file");
   fs::create_directories(abs.parent_path(), ec);
   if (ec) throw ArgError(shown + ": cannot create " + abs.parent_path().string() + ": " + ec.message());
-  removeStaleTemps(abs);
+  // Temporary files `<name>.tmp.PID.N` of killed exports.
+  removeLeftoversOfGoneProcesses(abs.parent_path(), abs.filename().string() + ".tmp.");
   return abs;
 }
 
