@@ -22,32 +22,20 @@
 #include <thread>
 
 #include "gui_harness.h"
+#include "scratch_files.h"
 #include "replan/map_io.h"
 #include "tiny_tmpfs.h"
 
 using namespace replan;
 using gui_test::Harness;
+using scratch_files::slurp;
+using scratch_files::writeText;
 namespace key = replan::ui::key;
 namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh empty folder for one test.
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(REPLAN_TEST_OUTPUT_DIR) / "files" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeText(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+fs::path scratch(const std::string& name) { return scratch_files::freshFolder("files", name); }
 
 bool popupActive(const char* name) {
   ImGuiWindow* w = ImGui::FindWindowByName(name);

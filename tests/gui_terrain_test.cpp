@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "gui_harness.h"
+#include "scratch_files.h"
 #include "replan/map_io.h"
 #include "replan/registry.h"
 #include "replan/render/draw.h"
@@ -19,6 +20,8 @@
 
 using namespace replan;
 using gui_test::Harness;
+using scratch_files::slurp;
+using scratch_files::writeText;
 namespace fs = std::filesystem;
 
 namespace {
@@ -35,21 +38,7 @@ void emptyGrid(Harness& h, int w, int hh, Point start, Point goal) {
   h.frames(2);
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(REPLAN_TEST_OUTPUT_DIR) / "terrain" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeText(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+fs::path scratch(const std::string& name) { return scratch_files::freshFolder("terrain", name); }
 
 int costIn(const Grid& g, int x0, int x1, int y, int cost) {
   int n = 0;
