@@ -1,6 +1,7 @@
 // replan-cli render: runs one or more planners through a navigation (side by
 // side, stepped together) and writes PNG frames drawn headlessly (OSMesa)
-// with the same render/ code as the GUI.
+// with the same render/ code as the GUI. With --lesson the lesson sets up
+// the run and render::LessonPlayer steps it, as the GUI plays it.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <string>
 #include <thread>
@@ -22,9 +24,12 @@
 #include "offscreen.h"
 #include "output.h"
 #include "png.h"
+#include "replan/lesson.h"
 #include "replan/map_io.h"
 #include "replan/registry.h"
+#include "replan/render/caption.h"
 #include "replan/render/draw.h"
+#include "replan/render/lesson_player.h"
 #include "replan/world_changes.h"
 
 namespace fs = std::filesystem;
@@ -52,14 +57,31 @@ std::string frameName(uint64_t i) {
   return buf;
 }
 
+// The options a lesson sets itself.
+const char* const kLessonSets[] = {"map", "start", "goal", "planner", "changes", "sensor", "known",
+                                   "connectivity", "heuristic", "tie-break", "order"};
+
+// --out's default with --lesson: "<lesson name>-frames" in the current folder.
+std::string outOf(const Args& args) {
+  if (args.given("out")) return args.str("out");
+  if (!args.given("lesson")) throw ArgError("--out is required (or --lesson FILE)");
+  return fs::path(args.str("lesson")).stem().string() + "-frames";
+}
+
 int run(const Args& args) {
   // --- inputs -------------------------------------------------------------------
-  const Connectivity conn = connectivityOf(args);
-  const bool demo = !args.has("map");
-  const Grid world = demo ? headless::demoMap(conn) : loadMap(args.str("map"), conn);
-  if (!demo && (!args.has("start") || !args.has("goal"))) throw ArgError("--start and --goal are required with --map");
-  const Point start = args.has("start") ? args.point("start") : headless::kDemoStart;
-  const Point goal = args.has("goal") ? args.point("goal") : headless::kDemoGoal;
+  std::optional<Lesson> lesson;
+  if (args.given("lesson")) {
+    for (const char* name : kLessonSets)
+      if (args.given(name)) throw ArgError(std::string("--") + name + ": the lesson sets it (--lesson)");
+    lesson = loadLesson(args.str("lesson"));  // a MapError FILE:LINE: exit 2
+  }
+  const Connectivity conn = lesson ? lesson->world.connectivity() : connectivityOf(args);
+  const bool demo = !lesson && !args.has("map");
+  const Grid world = lesson ? lesson->world : demo ? headless::demoMap(conn) : loadMap(args.str("map"), conn);
+  if (!lesson && !demo && (!args.has("start") || !args.has("goal"))) throw ArgError("--start and --goal are required with --map");
+  const Point start = lesson ? lesson->start : args.has("start") ? args.point("start") : headless::kDemoStart;
+  const Point goal = lesson ? lesson->goal : args.has("goal") ? args.point("goal") : headless::kDemoGoal;
   for (const auto& [name, p] : {std::pair{"--start", start}, std::pair{"--goal", goal}}) {
     if (!world.inBounds(p))
       throw ArgError(std::string(name) + ": (" + std::to_string(p.x) + "," + std::to_string(p.y) +
@@ -67,7 +89,11 @@ int run(const Args& args) {
     if (world.blocked(p))
       throw ArgError(std::string(name) + ": (" + std::to_string(p.x) + "," + std::to_string(p.y) + ") is blocked");
   }
-  const std::vector<std::string> ids = args.list("planner");
+  std::vector<std::string> ids;
+  if (lesson)
+    for (const LessonPane& p : lesson->panes) ids.push_back(p.planner);
+  else
+    ids = args.list("planner");
   if (ids.size() > 4) throw ArgError("--planner: at most 4 planners side by side");
   std::vector<const PlannerInfo*> infos;
   for (const std::string& id : ids) {
@@ -87,10 +113,13 @@ int run(const Args& args) {
   std::vector<WorldChange> changes;
   if (args.has("changes")) changes = loadWorldChanges(args.str("changes"), &world);
   std::vector<SearchOptions> searches;  // per planner: a parameter one planner lacks is refused here, not mid-export
-  for (const PlannerInfo* info : infos) searches.push_back(searchOptionsOf(args, *info, infos.size() == 1));
+  if (!lesson)
+    for (const PlannerInfo* info : infos) searches.push_back(searchOptionsOf(args, *info, infos.size() == 1));
+  const uint64_t pauseFrames = static_cast<uint64_t>(args.integer("pause-frames", 1, 100'000));
+  if (!lesson && args.given("pause-frames")) throw ArgError("--pause-frames: only with --lesson");
   // Every option is checked: only now is anything created. Frames go to a
   // staging folder that replaces --out once the export is complete.
-  ExportDir out = ExportDir::prepare("--out", args.str("out"), isFrameName);
+  ExportDir out = ExportDir::prepare("--out", outOf(args), isFrameName);
   const fs::path& outDir = out.target();
 
   // --- run ------------------------------------------------------------------------
@@ -101,26 +130,42 @@ int run(const Args& args) {
   std::vector<std::unique_ptr<headless::NavPane>> panes;
   std::vector<render::GridRenderer> renderers(infos.size());
   for (size_t i = 0; i < infos.size(); ++i)
-    panes.push_back(std::make_unique<headless::NavPane>(*infos[i], world, start, goal, searches[i], navOptions, changes));
+    panes.push_back(lesson ? render::LessonPlayer::makeSession(*lesson, i)
+                           : std::make_unique<headless::NavPane>(*infos[i], world, start, goal, searches[i],
+                                                                 navOptions, changes));
+  std::unique_ptr<render::LessonPlayer> player;
+  if (lesson) {
+    std::vector<render::RunSession*> sessions;
+    for (auto& p : panes) sessions.push_back(p.get());
+    player = std::make_unique<render::LessonPlayer>(*lesson, std::move(sessions));
+  }
 
   const unsigned cores = std::thread::hardware_concurrency();
   headless::PngWriter writer(cores > 2 ? 2 : 1, 1);
   uint64_t frames = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = processCpuSeconds();
-  auto writeFrame = [&] {
+  // keepUpdated: the next frame shows this step's highlights again (a pause held).
+  auto writeFrame = [&](bool keepUpdated = false) {
     std::vector<render::GridScene> scenes;
     for (auto& p : panes) scenes.push_back(p->scene());
     std::vector<render::PaneInput> inputs;
     for (size_t i = 0; i < panes.size(); ++i) inputs.push_back({&scenes[i], &renderers[i], {}});
     ImDrawList* dl = gl.beginFrame();
-    render::drawFrame(dl, {{0, 0}, {static_cast<float>(width), static_cast<float>(height)}}, inputs, style, legend);
+    render::Rect area{{0, 0}, {static_cast<float>(width), static_cast<float>(height)}};
+    if (player) {  // the caption strip over the panes
+      const float h = render::captionHeight(style);
+      render::drawCaption(dl, {area.min, {area.max.x, area.min.y + h}}, player->caption(), style);
+      area.min.y += h;
+    }
+    render::drawFrame(dl, area, inputs, style, legend);
     const std::vector<uint8_t>& px = gl.endFrame(style.theme.background);
     std::vector<uint8_t> copy = writer.takeBuffer();
     copy.assign(px.begin(), px.end());
     writer.write((out.staging() / frameName(frames)).string(), std::move(copy), width, height);
     ++frames;
-    for (auto& p : panes) p->clearUpdated();
+    if (!keepUpdated)
+      for (auto& p : panes) p->clearUpdated();
   };
   auto allDone = [&] {
     for (auto& p : panes)
@@ -128,11 +173,36 @@ int run(const Args& args) {
     return true;
   };
 
+  // A lesson: one tick = one LessonPlayer::step(); at a pause the frame is
+  // held for --pause-frames frames (the pause's own frame included), then the
+  // export resumes.
+  auto holdPause = [&] {
+    if (!player || !player->paused()) return;
+    for (uint64_t k = 1; k < pauseFrames && frames + 1 < maxFrames; ++k) writeFrame(true);
+    for (auto& p : panes) p->clearUpdated();
+    player->resume();
+  };
+  auto lessonDone = [&] { return player->finished() && !player->paused(); };
+
   try {
     uint64_t ticks = 0, ticksSinceFrame = 1;
-    if (maxFrames > 1) {  // the initial state, unless the one frame allowed is the final one
-      writeFrame();
-      ticksSinceFrame = 0;
+    if (player) {
+      if (maxFrames > 1) {
+        writeFrame(player->paused());
+        ticksSinceFrame = 0;
+      }
+      holdPause();
+      while (!lessonDone()) {
+        player->step();
+        ++ticks;
+        ++ticksSinceFrame;
+        const bool atPause = player->paused();
+        if ((ticks % every == 0 || atPause) && frames + 1 < maxFrames && !player->finished()) {
+          writeFrame(atPause);
+          ticksSinceFrame = 0;
+        }
+        holdPause();
+      }
     }
     while (!allDone()) {
       for (auto& p : panes) p->step();
@@ -193,8 +263,12 @@ int cmdRender(int argc, char** argv) {
       .optional("start", "X,Y", "start cell, x = column, y = row (required with --map; demo: 2,8)")
       .optional("goal", "X,Y", "goal cell (required with --map; demo: 21,8)")
       .optional("planner", "ID[,ID...]", "planner id(s); 2 to 4 ids run side by side, stepped together", demoPlanner().id)
-      .required("out", "DIR", "folder for frame_00000.png, frame_00001.png, ...; replaced as a whole once the export is "
-                              "complete, so it must be new, empty or hold only an earlier export's frames")
+      .optional("out", "DIR", "folder for frame_00000.png, frame_00001.png, ...; replaced as a whole once the export is "
+                              "complete, so it must be new, empty or hold only an earlier export's frames (required "
+                              "without --lesson; with it the default is NAME-frames for NAME.lesson)")
+      .optional("lesson", "FILE", "play a .lesson file: its map, panes, settings and changes, its captions in a line "
+                                  "over the panes; a bad lesson is exit 2 with FILE:LINE: reason")
+      .optional("pause-frames", "N", "with --lesson: a pause holds its frame for N frames (1 s at 30 frames/s)", "30")
       .optional("size", "WxH", "image size in pixels", "800x800")
       .optional("every", "K", "one frame every K steps (a step = one expansion or one agent move)", "1")
       .optional("max-frames", "N", "at most N frames; the last one is always the final state", "10000")
@@ -205,6 +279,9 @@ int cmdRender(int argc, char** argv) {
       .optional("changes", "FILE", "world changes during the run, lines 'at MOVES block|free X,Y'");
   addConnectivityOption(args);
   addSearchOptions(args);
+  args.note("With --lesson, one frame per lesson step (every pane that is not held at a pause makes one expansion "
+            "step, see render/lesson_player.h), every --every steps and at every pause; the map, planner and run "
+            "options come from the lesson and may not be given.");
   args.note("Without --map, `replan-cli render --out frames` exports the demo: D* Lite walking into two walls it "
             "could not see and repairing its plan.\nPrints the number of frames and their folder on stdout; per "
             "planner outcome and frames/s on stderr.");
