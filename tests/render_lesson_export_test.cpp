@@ -1,0 +1,106 @@
+// replan-cli render --lesson: the frames of a shipped lesson (one per lesson
+// step, pauses held for --pause-frames, the caption strip over the panes),
+// and a bad lesson is exit 2 with FILE:LINE.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "png.h"
+#include "replan/lesson.h"
+#include "replan/render/lesson_player.h"
+#include "run_cli.h"
+
+namespace fs = std::filesystem;
+using namespace cli_test;
+
+namespace {
+
+size_t frameCount(const fs::path& dir) {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    n += std::regex_match(e.path().filename().string(), std::regex(R"(frame_\d{5}\.png)"));
+  return n;
+}
+
+// The frames the export's rule gives (every step a frame, a pause P frames,
+// the final state once more unless the last step already drew it).
+uint64_t expectedFrames(const replan::Lesson& lesson, uint64_t pauseFrames, int* pauses) {
+  replan::render::LessonPlayer player(lesson);
+  uint64_t frames = 1;
+  bool lastDrawn = true;
+  auto hold = [&] {
+    if (!player.paused()) return;
+    frames += pauseFrames - 1;
+    ++*pauses;
+    player.resume();
+  };
+  hold();
+  while (!player.finished()) {
+    player.step();
+    lastDrawn = !player.finished() || player.paused();
+    frames += lastDrawn;
+    hold();
+  }
+  return frames + (lastDrawn ? 0 : 1);
+}
+
+const std::string kLessons = REPLAN_ASSETS_DIR "/lessons/";
+
+}  // namespace
+
+TEST_CASE("render --lesson exports one frame per lesson step and holds the pauses", "[render][lesson]") {
+  const std::string file = kLessons + "01-astar-fgh.lesson";
+  int pauses = 0;
+  const uint64_t expected = expectedFrames(replan::loadLesson(file), 3, &pauses);
+  REQUIRE(pauses == 2);
+  const fs::path dir = scratch() / "lesson01";
+  const Run r = cli({"render", "--lesson", file, "--out", dir.string(), "--size", "320x240", "--pause-frames", "3"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(frameCount(dir) == expected);
+  CHECK(r.out.find("wrote " + std::to_string(expected) + " frames") != std::string::npos);
+
+  // The first frame's caption strip holds text: more than its background colour.
+  int w = 0, h = 0;
+  const std::vector<uint8_t> px = replan::headless::readPng((dir / "frame_00000.png").string(), w, h);
+  std::set<uint32_t> colours;
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 4;
+      colours.insert(static_cast<uint32_t>(px[i]) << 16 | static_cast<uint32_t>(px[i + 1]) << 8 | px[i + 2]);
+    }
+  CHECK(colours.size() > 2);
+}
+
+TEST_CASE("render --lesson: the default folder is NAME-frames; the run options are the lesson's", "[render][lesson]") {
+  const fs::path work = scratch() / "default-out";
+  fs::create_directories(work);
+  const Run r = cli({"render", "--lesson", kLessons + "01-astar-fgh.lesson", "--size", "200x150", "--every", "50",
+                     "--pause-frames", "1"},
+                    work);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(frameCount(work / "01-astar-fgh-frames") > 2);
+
+  const Run clash = cli({"render", "--lesson", kLessons + "01-astar-fgh.lesson", "--planner", "astar"}, work);
+  CHECK(clash.code == 2);
+  CHECK(clash.err.find("--planner: the lesson sets it") != std::string::npos);
+  const Run noOut = cli({"render"}, work);
+  CHECK(noOut.code == 2);
+  CHECK(noOut.err.find("--out is required") != std::string::npos);
+}
+
+TEST_CASE("render --lesson with a bad lesson is exit 2 with FILE:LINE and writes nothing", "[render][lesson]") {
+  const fs::path bad = scratch() / "bad.lesson";
+  std::ofstream(bad) << "map_ascii = '''\n...\n'''\nstart = [0, 0]\ngoal = [2, 0]\n[[pane]]\nplanner = \"no-such\"\n";
+  const fs::path dir = scratch() / "bad-frames";
+  const Run r = cli({"render", "--lesson", bad.string(), "--out", dir.string()});
+  CHECK(r.code == 2);
+  CHECK(r.err.rfind(bad.string() + ":7:", 0) == 0);
+  CHECK_FALSE(fs::exists(dir));
+}
