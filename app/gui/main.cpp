@@ -21,7 +21,8 @@ namespace {
 
 void usage(std::FILE* out) {
   std::fprintf(out,
-               "usage: replan [--planner ID[,ID...]] [--known | --unknown] [--config DIR] [FILE.map | FILE.scen]\n"
+               "usage: replan [--planner ID[,ID...]] [--known | --unknown] [--config DIR]\n"
+               "              [FILE.map | FILE.scen | FILE.lesson]\n"
                "\n"
                "Grid path-planning workbench: paint a map, pick a planner, watch it expand cells,\n"
                "paint while it runs, compare planners side by side. Press F1 in the window for the\n"
@@ -29,6 +30,8 @@ void usage(std::FILE* out) {
                "\n"
                "  FILE.map     a MovingAI map to open (start/goal from FILE.map.scen if present)\n"
                "  FILE.scen    a MovingAI scenario: opens its map at its first start/goal\n"
+               "  FILE.lesson  a lesson to play: its map, panes, speed, changes, captions and pauses\n"
+               "               (Space continues after a pause; a bad lesson shows FILE:LINE: reason)\n"
                "  --planner IDS  one planner id, or 2 to 4 comma-separated ids for compare mode\n"
                "               (ids: replan-cli planners), e.g. --planner astar,dstar-lite\n"
                "  --known      the agent knows the world (painting tells the planner at once)\n"

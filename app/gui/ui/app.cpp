@@ -79,9 +79,13 @@ bool App::allDone() const {
 }
 
 void App::startRuns() {
-  for (auto& p : panes_)
-    if (!p->run.start(doc_.grid, doc_.start, doc_.goal))
-      setMessage("cannot start " + p->run.displayName() + ": " + p->run.error());
+  if (lesson_) {
+    startLessonRuns();
+  } else {
+    for (auto& p : panes_)
+      if (!p->run.start(doc_.grid, doc_.start, doc_.goal))
+        setMessage("cannot start " + p->run.displayName() + ": " + p->run.error());
+  }
   summaryShownForRun_ = false;
   showSummary_ = false;
   stepCredit_ = 0.0;
@@ -89,9 +93,14 @@ void App::startRuns() {
 }
 
 void App::play() {
-  if (!anyActive() || allDone()) startRuns();
-  playing_ = !allDone();
   runToEnd_ = false;
+  if (player_ && player_->paused()) {  // Space at a lesson's pause: go on from there
+    resumeLesson();
+    playing_ = !allDone() && !player_->paused();
+    return;
+  }
+  if (!anyActive() || allDone()) startRuns();
+  playing_ = !allDone() && !(player_ && player_->paused());
 }
 
 void App::pause() {
@@ -110,6 +119,18 @@ void App::stepOnce(Granularity g) {
     startRuns();
     if (g == Granularity::Expansion) return;  // starting shows the first search's initial state
   }
+  if (player_) {  // a lesson steps through its player: its changes, captions and pauses
+    auto moves = [&] {
+      uint64_t m = 0;
+      for (const auto& p : panes_) m += p->run.result().moves;
+      return m;
+    };
+    const uint64_t before = moves();
+    do stepLesson();
+    while (g == Granularity::Move && !player_->paused() && !player_->finished() && moves() == before);
+    if (recording_) captureRecordingFrame();
+    return;
+  }
   for (auto& p : panes_) p->run.beginTick();
   for (auto& p : panes_) {
     p->run.setNarrate(true);
@@ -126,6 +147,7 @@ void App::runToEnd() {
 
 void App::resetRun() {
   pause();
+  player_.reset();
   for (auto& p : panes_) p->run.stop();
   showSummary_ = false;
   setMessage("run reset");
@@ -154,6 +176,12 @@ void App::advance(int steps, bool narrate) {
   const Granularity g = runToEnd_ ? Granularity::Move : granularity_;
   for (auto& p : panes_) p->run.setNarrate(narrate);
   for (int i = 0; i < steps; ++i) {
+    if (player_) {  // one lesson step; a pause stops the playback
+      player_->step();
+      noteLessonPause();
+      if (player_->paused() || player_->finished()) break;
+      continue;
+    }
     for (auto& p : panes_) {
       p->run.beginTick();  // highlight what the last step changed, not the whole frame's work
       p->run.step(g);
@@ -339,6 +367,7 @@ void App::redo() {
 }
 
 void App::replaceGrid(Grid g, Point start, Point goal, const std::string& label) {
+  closeLesson("the map was replaced (" + label + ")");
   placeEndpoints(g, start, goal);
   Edit e;
   e.label = label;
@@ -387,6 +416,7 @@ void App::applyRunConfig(const std::function<void(RunConfig&)>& change) {
   for (auto& p : panes_) {
     RunConfig c = p->run.config();
     change(c);
+    if (!(c == p->run.config())) closeLesson("the run options changed");
     p->run.setConfig(c);
   }
   if (wasActive && !anyActive()) {
@@ -409,6 +439,7 @@ void App::setPanePlanner(int pane, const std::string& plannerId) {
   if (c.plannerId == plannerId) return;
   c.plannerId = plannerId;
   c.params.clear();
+  closeLesson("another planner was chosen");
   const bool wasActive = anyActive();
   // Panes step together, so changing one planner restarts them all.
   panes_[static_cast<size_t>(pane)]->run.setConfig(c);
@@ -419,6 +450,7 @@ void App::setPanePlanner(int pane, const std::string& plannerId) {
 void App::setPaneCount(int n) {
   n = std::clamp(n, 1, 4);
   if (n == paneCount()) return;
+  closeLesson("the number of panes changed");
   resetRun();
   const std::vector<std::string> defaults = defaultComparePlanners();
   while (paneCount() < n) {

@@ -17,8 +17,10 @@
 #include "document.h"
 #include "file_dialog.h"
 #include "replan/generators.h"
+#include "replan/lesson.h"
 #include "replan/render/draw.h"
 #include "replan/render/fonts.h"
+#include "replan/render/lesson_player.h"
 #include "run_controller.h"
 #include "settings.h"
 #include "shortcuts.h"
@@ -27,7 +29,7 @@ namespace replan::ui {
 
 struct AppOptions {
   std::string configDir;           // settings.ini and the autosave; empty = defaultConfigDir()
-  std::vector<std::string> files;  // from the command line: a .map (or a .scen naming its map)
+  std::vector<std::string> files;  // from the command line: a .map (or a .scen naming its map, or a .lesson)
   render::Fonts fonts;             // normal size (render::addFonts)
   render::Fonts largeFonts;        // presentation mode; may equal `fonts`
   bool persist = true;             // false: never write settings or autosave (tests)
@@ -130,7 +132,7 @@ class App {
   void requestSave(const std::string& path);  // another existing file: asks before overwriting it
   void requestRecording(const std::string& dir);  // a folder holding frames: asks before overwriting them
   // Direct actions, no questions (the prompts end in these).
-  bool openFile(const std::string& path);  // false + message on failure
+  bool openFile(const std::string& path);  // false + message on failure; a .lesson opens and plays the lesson
   bool saveFile(const std::string& path);
   void startRecording(const std::string& dir);
   void stopRecording();
@@ -177,6 +179,13 @@ class App {
   const std::deque<AppMessage>& messages() const { return messages_; }
   bool fileDialogOpen() const { return fileDialog_.isOpen(); }
   bool helpVisible() const { return showHelp_; }
+  // The lesson being played (app_lesson.cpp): nullptr when none is open, or
+  // before its runs start. Editing the map keeps it (a replay starts on the
+  // edited map); another map, a new grid, other planners or options close it.
+  const Lesson* lesson() const { return lesson_.get(); }
+  const render::LessonPlayer* lessonPlayer() const { return player_.get(); }
+  // The caption line the last frame drew over the panes.
+  const std::string& captionDrawn() const { return lastCaptionDrawn_; }
   // The rows the Help window drew in the last frame (empty when it is closed).
   const std::vector<HelpRow>& helpDrawn() const { return helpDrawn_; }
 
@@ -245,6 +254,16 @@ class App {
   void handleGridMouse(int paneIndex, const render::Rect& area, bool hovered);
   void drawTooltip(const Pane& p, Point cell);
   void drawCompareTable(float width);
+
+  // app_lesson.cpp
+  bool openLesson(const std::string& path);
+  void closeLesson(const std::string& why);
+  void startLessonRuns();
+  void stepLesson();  // one LessonPlayer::step (a pause is left first)
+  void resumeLesson();
+  void noteLessonPause();  // a pause reached: playback stops, the status line says so
+  // The caption strip at the top of `area`; returns where the panes begin.
+  float drawLessonCaption(ImDrawList* dl, const render::Rect& area, const render::DrawStyle& style);
 
   // app_keys.cpp: the key bindings
   void handleShortcuts();
@@ -329,6 +348,10 @@ class App {
   int recordFrame_ = 0;
   bool screenshotRequested_ = false;
   std::vector<std::unique_ptr<render::GridRenderer>> captureRenderers_;
+
+  std::unique_ptr<Lesson> lesson_;
+  std::unique_ptr<render::LessonPlayer> player_;  // over the panes' sessions, while they run the lesson
+  std::string lastCaptionDrawn_;
 
   std::string message_;
   std::deque<AppMessage> messages_;

@@ -54,6 +54,7 @@ std::string App::autosavePath() const { return configDir_ + "/autosave.map"; }
 // --- opening and saving --------------------------------------------------------
 
 bool App::openFile(const std::string& path) {
+  if (fs::path(path).extension() == ".lesson") return openLesson(path);
   try {
     Document d;
     if (fs::path(path).extension() == ".scen") {
@@ -69,6 +70,7 @@ bool App::openFile(const std::string& path) {
       d = loadDocument(path);
     }
     resetRun();
+    closeLesson("");
     doc_ = std::move(d);
     view_ = {};
     ++editSerial_;

@@ -101,8 +101,9 @@ void App::drawGridWindow(const render::Rect& area) {
     if (const PlannerInfo* info = p->run.info()) legendKeys.add(*info);
   const float legendW = area.width() - 2 * pad;
   const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), legendW, style, legendKeys).y;
-  const render::Rect panesArea{{area.min.x + pad, area.min.y + pad},
-                               {area.max.x - pad, area.max.y - statusH - tableH - legendH - 2 * pad}};
+  render::Rect panesArea{{area.min.x + pad, area.min.y + pad},
+                         {area.max.x - pad, area.max.y - statusH - tableH - legendH - 2 * pad}};
+  if (lesson_) panesArea.min.y = drawLessonCaption(dl, panesArea, style);  // the lesson's caption line
   panesArea_ = panesArea;
   const std::vector<render::Rect> rects = layoutPanesFor(panesArea, paneCount(), doc_.grid.width(), doc_.grid.height(),
                                                         render::paneTitleHeight(style));

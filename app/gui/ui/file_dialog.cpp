@@ -11,10 +11,12 @@ namespace fs = std::filesystem;
 
 namespace replan::ui {
 
-void FileDialog::open(Mode mode, std::string title, const std::string& start, std::string extension) {
+void FileDialog::open(Mode mode, std::string title, const std::string& start, std::string extension,
+                      std::vector<std::string> alsoListed) {
   mode_ = mode;
   title_ = std::move(title);
   extension_ = std::move(extension);
+  alsoListed_ = std::move(alsoListed);
   error_.clear();
   std::error_code ec;
   fs::path p = start.empty() ? fs::current_path(ec) : fs::path(start);
@@ -41,7 +43,9 @@ void FileDialog::list(const std::string& dir) {
     const std::string name = it->path().filename().string();
     if (name.empty() || name[0] == '.') continue;
     const bool isDir = it->is_directory(ec);
-    if (!isDir && (mode_ == Mode::Folder || it->path().extension() != extension_)) continue;
+    const std::string ext = it->path().extension().string();
+    const bool listed = ext == extension_ || std::find(alsoListed_.begin(), alsoListed_.end(), ext) != alsoListed_.end();
+    if (!isDir && (mode_ == Mode::Folder || !listed)) continue;
     entries_.push_back({name, isDir});
   }
   std::sort(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) {

@@ -13,7 +13,9 @@ class FileDialog {
   enum class Mode { Open, Save, Folder };
 
   // `start` may be a file (its folder is listed, its name prefilled) or a folder.
-  void open(Mode mode, std::string title, const std::string& start, std::string extension = ".map");
+  // Open lists files ending in `extension` or one of `alsoListed`.
+  void open(Mode mode, std::string title, const std::string& start, std::string extension = ".map",
+            std::vector<std::string> alsoListed = {});
   bool isOpen() const { return visible_; }
   // Draws the dialog when open; returns the chosen path on the frame it is confirmed.
   std::optional<std::string> draw();
@@ -24,6 +26,7 @@ class FileDialog {
   Mode mode_ = Mode::Open;
   std::string title_;
   std::string extension_;
+  std::vector<std::string> alsoListed_;
   std::string dir_;
   std::string name_;
   std::string error_;

@@ -53,14 +53,19 @@ std::string RunController::displayName() const {
 }
 
 bool RunController::start(const Grid& world, Point start, Point goal) {
+  return this->start(world, start, goal, config_.searchOptions(), config_.navigatorOptions(), {});
+}
+
+bool RunController::start(const Grid& world, Point start, Point goal, const SearchOptions& search,
+                          const NavigatorOptions& navigation, std::vector<WorldChange> changes) {
   stop();
   try {
     const PlannerInfo* described = info();
     if (!described) throw std::invalid_argument("unknown planner '" + config_.plannerId + "'");
     if (!described->supports(world.connectivity()))
       throw std::invalid_argument("needs 8-connected grids (set Moves to 8)");
-    session_ = std::make_unique<render::RunSession>(*described, world, start, goal, config_.searchOptions(),
-                                                    config_.navigatorOptions());
+    session_ = std::make_unique<render::RunSession>(*described, world, start, goal, search, navigation,
+                                                    std::move(changes));
   } catch (const std::exception& e) {
     session_.reset();
     error_ = e.what();
@@ -68,8 +73,8 @@ bool RunController::start(const Grid& world, Point start, Point goal) {
     note("cannot start " + displayName() + ": " + error_);
     return false;
   }
-  note(displayName() + (config_.knownWorld ? " starts (known world)" : " starts (unknown world, sensor radius " +
-                                                                            std::to_string(config_.sensorRadius) + ")"));
+  note(displayName() + (navigation.knownWorld ? " starts (known world)" : " starts (unknown world, sensor radius " +
+                                                                               std::to_string(navigation.sensorRadius) + ")"));
   afterStep(0, NavPhase::Planning);
   return true;
 }

@@ -51,6 +51,10 @@ class RunController {
   // Creates the planner and the navigator; false (and error()) if the planner
   // or the navigator refuses (unknown id, start/goal blocked, ...).
   bool start(const Grid& world, Point start, Point goal);
+  // The same with options and scripted changes given (a lesson's pane: its
+  // options are more than RunConfig holds); config() only names the planner.
+  bool start(const Grid& world, Point start, Point goal, const SearchOptions& search,
+             const NavigatorOptions& navigation, std::vector<WorldChange> changes);
   void stop();  // back to no run: the editor shows the plain map
   bool active() const { return session_ != nullptr; }
   bool done() const { return !session_ || failed_ || session_->done(); }
@@ -82,6 +86,8 @@ class RunController {
 
   // The run; nullptr before start() and after stop() or a failed start.
   const render::RunSession* session() const { return session_.get(); }
+  // For the lesson player, which applies a lesson's changes through the session.
+  render::RunSession* lessonSession() { return session_.get(); }
   const Navigator* navigator() const { return session_ ? &session_->navigator() : nullptr; }
   const Planner* planner() const { return session_ ? &session_->planner() : nullptr; }
   NavigationResult result() const { return session_ ? session_->navigator().result() : NavigationResult{}; }
