@@ -203,6 +203,9 @@ int run(const Args& args) {
         }
         holdPause();
       }
+    } else if (maxFrames > 1) {  // the initial state, unless the one frame allowed is the final one
+      writeFrame();
+      ticksSinceFrame = 0;
     }
     while (!allDone()) {
       for (auto& p : panes) p->step();

@@ -126,7 +126,7 @@ void App::runCommand(Command c) {
 
 void App::openFileDialogForMap() {
   fileAction_ = FileAction::Open;
-  fileDialog_.open(FileDialog::Mode::Open, "Open map or lesson", doc_.path, ".map", {".lesson"});
+  fileDialog_.open(FileDialog::Mode::Open, "Open map", doc_.path, ".map", {".lesson"});
 }
 
 void App::zoomCentre(float factor) {
