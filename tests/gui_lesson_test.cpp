@@ -10,6 +10,7 @@
 #include <string>
 
 #include "gui_harness.h"
+#include "png.h"
 
 namespace fs = std::filesystem;
 using gui_test::Harness;
@@ -60,7 +61,9 @@ TEST_CASE("a lesson from the command line plays to its first pause; Space resume
   CHECK(app.captionDrawn() == "A wall is about to rise across the room. Neither agent can see it yet.");
   CHECK(app.pane(0).result().moves == 2);
   CHECK(app.pane(1).result().moves == 2);
-  CHECK(app.message().find("02-replan-vs-repair.lesson:") != std::string::npos);
+  CHECK(app.message().rfind("paused at 02-replan-vs-repair.lesson:", 0) == 0);
+  CHECK(app.message().find("Space continues") != std::string::npos);
+  if (const char* shot = std::getenv("REPLAN_LESSON_SHOT")) replan::headless::writePng(shot, h.pixels().data(), 1280, 800);
   const uint64_t steps = app.pane(0).stepsTaken();
   h.frames(5);  // paused: nothing moves
   CHECK(app.pane(0).stepsTaken() == steps);
@@ -103,6 +106,29 @@ TEST_CASE("File > Open and recent files open a lesson; another map closes it", "
   CHECK(app.lesson() == nullptr);
   app.requestOpen(app.settings().recentFiles[1]);
   CHECK(app.lesson() != nullptr);
+  // Screenshots (and recorded frames) of a lesson have its caption strip on
+  // top: taller than the same panes once the lesson is closed.
+  h.frames(2);
+  // The colour at the middle of the image's second row.
+  auto topColour = [&](const std::string& name) {
+    const fs::path shot = scratchDir() / name;
+    REQUIRE(app.screenshot(shot.string()) == shot.string());
+    int w = 0, hh = 0;
+    const std::vector<uint8_t> px = replan::headless::readPng(shot.string(), w, hh);
+    const size_t i = (static_cast<size_t>(w) + static_cast<size_t>(w / 2)) * 4;
+    return IM_COL32(px[i], px[i + 1], px[i + 2], 255);
+  };
+  const replan::render::Theme theme = replan::render::Theme::dark();
+  REQUIRE(app.settings().theme == "dark");
+  CHECK(topColour("lesson.png") == theme.paneTitleBg);
+  const bool known = app.pane(0).config().knownWorld;
+  app.setKnownWorld(!known);  // other options close the lesson
+  app.setKnownWorld(known);
+  REQUIRE(app.lesson() == nullptr);
+  h.frames(2);
+  CHECK(topColour("no-lesson.png") == theme.background);
+  app.requestOpen(app.settings().recentFiles[0]);
+  REQUIRE(app.lesson() != nullptr);
   app.setPaneCount(1);
   CHECK(app.lesson() == nullptr);
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "capture.h"
+#include "replan/render/caption.h"
 #include "replan/map_io.h"
 
 namespace fs = std::filesystem;
@@ -543,7 +544,8 @@ void App::writePanesPng(const std::string& path) {
   const float pad = 6.0f;
   const int w = std::max(64, static_cast<int>(area.width() + 2 * pad));
   const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), static_cast<float>(w) - 2 * pad, style, legendKeys).y;
-  const int h = std::max(64, static_cast<int>(area.height() + legendH + 3 * pad));
+  const float captionH = lesson_ ? render::captionHeight(style) : 0.0f;  // a lesson's caption on top
+  const int h = std::max(64, static_cast<int>(captionH + area.height() + legendH + 3 * pad));
   while (captureRenderers_.size() < panes_.size()) captureRenderers_.push_back(std::make_unique<render::GridRenderer>());
   std::vector<render::Rect> rects;
   if (panes_[0]->rect.width() > 16) {
@@ -551,16 +553,19 @@ void App::writePanesPng(const std::string& path) {
   } else {
     rects = layoutPanesFor(area, paneCount(), doc_.grid.width(), doc_.grid.height(), render::paneTitleHeight(style));
   }
-  const ImVec2 shift(pad - area.min.x, pad - area.min.y);
+  const ImVec2 shift(pad - area.min.x, captionH + pad - area.min.y);
   const auto rgba = captureDrawing(w, h, style.theme.background, [&](ImDrawList* dl) {
     dl->AddRectFilled(ImVec2(0, 0), ImVec2(static_cast<float>(w), static_cast<float>(h)), style.theme.background);
+    if (lesson_)
+      render::drawCaption(dl, {{0, 0}, {static_cast<float>(w), captionH}}, player_ ? player_->caption() : "", style);
     for (size_t i = 0; i < panes_.size(); ++i) {
       const render::GridScene scene = sceneFor(*panes_[i]);
       const render::Rect r{{rects[i].min.x + shift.x, rects[i].min.y + shift.y},
                            {rects[i].max.x + shift.x, rects[i].max.y + shift.y}};
       render::drawPane(dl, r, scene, view_, *captureRenderers_[i], style);
     }
-    render::drawLegend(dl, ImVec2(pad, area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style, legendKeys);
+    render::drawLegend(dl, ImVec2(pad, captionH + area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style,
+                       legendKeys);
   });
   writePngFile(path, rgba, w, h);
 }

@@ -119,7 +119,8 @@ void App::noteLessonPause() {
   if (!player_ || !player_->paused()) return;
   playing_ = false;
   runToEnd_ = false;
-  setMessage("paused (" + lesson_->file + ":" + std::to_string(player_->pauseLine()) + "): Space continues");
+  setMessage("paused at " + fs::path(lesson_->file).filename().string() + ":" + std::to_string(player_->pauseLine()) +
+             ": Space continues");
 }
 
 float App::drawLessonCaption(ImDrawList* dl, const render::Rect& area, const render::DrawStyle& style) {
