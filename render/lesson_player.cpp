@@ -91,7 +91,7 @@ void LessonPlayer::applyStepChanges(size_t i) {
   RunSession& s = *sessions_[i];
   for (; pane.nextChange < stepChanges_.size() && stepChanges_[pane.nextChange]->at <= pane.steps; ++pane.nextChange)
     for (const WorldChange& c : stepChanges_[pane.nextChange]->changes)
-      if (!s.setTrueCell(c.cell, c.blocked)) pane.refused.push_back(c);
+      if (!(c.cost ? s.setTrueCost(c.cell, *c.cost) : s.setTrueCell(c.cell, c.blocked))) pane.refused.push_back(c);
 }
 
 void LessonPlayer::fireSharedEvents(bool force) {
