@@ -13,7 +13,7 @@ if(TARGET replan_headless)
       REPLAN_CLI="$<TARGET_FILE:replan-cli>"
       REPLAN_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
     add_dependencies(${name} replan-cli)
-    if(name STREQUAL "render_video_test")  # decodes what it checks with libavformat/libavcodec
+    if(name MATCHES "^render_(video|lesson_export)_test$")  # decodes what it checks with libavformat/libavcodec
       target_link_libraries(${name} PRIVATE replan_video PkgConfig::LIBAV)
     endif()
     catch_discover_tests(${name} PROPERTIES TIMEOUT 600)

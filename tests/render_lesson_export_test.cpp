@@ -14,6 +14,7 @@
 #include "replan/lesson.h"
 #include "replan/render/lesson_player.h"
 #include "run_cli.h"
+#include "video_probe.h"
 
 namespace fs = std::filesystem;
 using namespace cli_test;
@@ -75,6 +76,21 @@ TEST_CASE("render --lesson exports one frame per lesson step and holds the pause
       colours.insert(static_cast<uint32_t>(px[i]) << 16 | static_cast<uint32_t>(px[i + 1]) << 8 | px[i + 2]);
     }
   CHECK(colours.size() > 2);
+}
+
+TEST_CASE("render --lesson to a video plays at the lesson's speed, a pause held one second", "[render][lesson]") {
+  const std::string file = kLessons + "01-astar-fgh.lesson";
+  const replan::Lesson lesson = replan::loadLesson(file);
+  REQUIRE(lesson.speed == 2.0);
+  int pauses = 0;
+  const uint64_t expected = expectedFrames(lesson, 2, &pauses);  // --pause-frames = fps = 2
+  const fs::path video = scratch() / "lesson01.mp4";
+  const Run r = cli({"render", "--lesson", file, "--out", video.string(), "--size", "160x120"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const video_test::Probe p = video_test::probe(video.string());
+  CHECK(p.frames == static_cast<int>(expected));
+  CHECK(p.rate.num == 2 * p.rate.den);
 }
 
 TEST_CASE("render --lesson: the default folder is NAME-frames; the run options are the lesson's", "[render][lesson]") {

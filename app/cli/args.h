@@ -82,11 +82,6 @@ class Args {
   Dimensions dimensions(const std::string& name, int minWidth, int minHeight, int max) const;
   // Was the switch given?
   bool isSet(const std::string& name) const;
-  // Was the option or switch given on the command line (a default does not count)?
-  bool given(const std::string& name) const {
-    spec(name);
-    return values_.count(name) != 0;
-  }
 
   std::string help() const;
   const std::string& command() const { return command_; }

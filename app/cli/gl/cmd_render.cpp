@@ -4,7 +4,9 @@
 // the run and render::LessonPlayer steps it, as the GUI plays it.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -121,7 +123,6 @@ int run(const Args& args) {
   std::vector<SearchOptions> searches;  // per planner: a parameter one planner lacks is refused here, not mid-export
   if (!lesson)
     for (const PlannerInfo* info : infos) searches.push_back(searchOptionsOf(args, *info, infos.size() == 1));
-  const uint64_t pauseFrames = static_cast<uint64_t>(args.integer("pause-frames", 1, 100'000));
   if (!lesson && args.given("pause-frames")) throw ArgError("--pause-frames: only with --lesson");
   const std::string outArg = outOf(args);
   const std::optional<video::Format> videoFormat = videoFormatOfOut("--out", outArg);
@@ -132,7 +133,15 @@ int run(const Args& args) {
     if (*videoFormat == video::Format::Gif && fps > video::VideoWriter::kMaxGifFps)
       throw ArgError("--fps " + std::to_string(fps) + ": a GIF plays at most " +
                      std::to_string(video::VideoWriter::kMaxGifFps) + " frames/s (its delays are in 1/100 s)");
+  } else if (lesson && videoFormat) {  // a lesson's video plays at the lesson's speed (one frame per step)
+    const int most = *videoFormat == video::Format::Gif ? video::VideoWriter::kMaxGifFps : video::VideoWriter::kMaxFps;
+    fps = static_cast<int>(std::clamp(std::lround(lesson->speed), static_cast<long>(video::VideoWriter::kMinFps),
+                                      static_cast<long>(most)));
   }
+  // A pause holds its frame about a second: --fps frames in a video, 30 PNG frames.
+  const uint64_t pauseFrames = args.given("pause-frames")
+                                   ? static_cast<uint64_t>(args.integer("pause-frames", 1, 100'000))
+                                   : static_cast<uint64_t>(videoFormat ? fps : 30);
   // Every option is checked: only now is anything created. Frames go to a
   // staging folder that replaces --out once the export is complete (a video
   // to a temporary file renamed into place).
@@ -349,7 +358,8 @@ int cmdRender(int argc, char** argv) {
                                    "NAME.lesson")
       .optional("lesson", "FILE", "play a .lesson file: its map, panes, settings and changes, its captions in a line "
                                   "over the panes; a bad lesson is exit 2 with FILE:LINE: reason")
-      .optional("pause-frames", "N", "with --lesson: a pause holds its frame for N frames (1 s at 30 frames/s)", "30")
+      .optional("pause-frames", "N", "with --lesson: a pause holds its frame for N frames (default: one second, 30 "
+                                     "PNG frames or --fps frames of a video)")
       .optional("fps", "N", "frames per second of a video file (1..120; GIF 1..50; default 30)")
       .optional("size", "WxH", "image size in pixels", "800x800")
       .optional("every", "K", "one frame every K steps (a step = one expansion or one agent move)", "1")
@@ -365,7 +375,8 @@ int cmdRender(int argc, char** argv) {
   addSearchOptions(args);
   args.note("With --lesson, one frame per lesson step (every pane that is not held at a pause makes one expansion "
             "step, see render/lesson_player.h), every --every steps and at every pause; the map, planner and run "
-            "options come from the lesson and may not be given.");
+            "options come from the lesson and may not be given. A lesson's video plays at the lesson's speed "
+            "(--fps = speed steps/s, within the format's range) unless --fps is given.");
   args.note("Without --map, `replan-cli render --out frames` exports the demo: D* Lite walking into two walls it "
             "could not see and repairing its plan; `--out run.mp4` (or .webm, .gif) makes it one video file.\nPrints "
             "the number of frames and their folder or file on stdout; per planner outcome and frames/s on stderr, and "
