@@ -186,7 +186,7 @@ TEST_CASE("lesson: every bad input is a file:line message") {
       {kHead + p + "[[change]]\nat_move = -1\ndo = \"block 3,0\"\n", "t.lesson:12: 'at_move' = -1 is outside"},
       {kHead + p + "[[change]]\nat_move = 1\n", "t.lesson:11: [[change]] needs 'do = \"block X,Y\"'"},
       {kHead + p + "[[change]]\nat_move = 1\ndo = \"wall 3,0\"\n",
-       "t.lesson:13: 'do' 'wall 3,0': unknown change 'wall' (expected 'block' or 'free')"},
+       "t.lesson:13: 'do' 'wall 3,0': unknown change 'wall' (expected 'block', 'free' or 'cost')"},
       {kHead + p + "[[change]]\nat_move = 1\ndo = [\"block 3,0\",\n \"block 9,0\"]\n",
        "t.lesson:14: 'do' 'block 9,0': cell (9,0) is outside the 6x3 grid"},
       {kHead + p + "[[change]]\nat_move = 1\ndo = []\n", "t.lesson:13: 'do' is empty"},

@@ -87,7 +87,7 @@ TEST_CASE("a lesson with changes by move plays as the same run scripted by hand"
   REQUIRE(lesson.panes.size() == 2);
   // The lesson's wall, written out as a --changes script.
   std::vector<WorldChange> wall;
-  for (int y = 1; y <= 7; ++y) wall.push_back({2, {8, y}, true, 0, std::nullopt});
+  for (int y = 1; y <= 7; ++y) wall.push_back({2, {8, y}, true, 0, {}});
   std::vector<std::unique_ptr<RunSession>> byHand;
   for (const LessonPane& p : lesson.panes)
     byHand.push_back(std::make_unique<RunSession>(*findPlanner(p.planner), lesson.world, lesson.start, lesson.goal,
