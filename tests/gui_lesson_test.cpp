@@ -165,3 +165,18 @@ TEST_CASE("a bad lesson shows file:line and keeps the document; unsaved edits ar
   app.answerUnsaved(replan::ui::UnsavedAnswer::Cancel);
   CHECK(app.document().grid == edited);
 }
+
+TEST_CASE("a bad lesson on the command line: the message, the default map, no crash", "[gui][lesson]") {
+  const fs::path bad = scratchDir() / "syntax.lesson";
+  std::ofstream(bad) << "title = \"t\"\nspeed = = 3\n";
+  Harness h(1280, 800, "", [&](replan::ui::AppOptions& o) { o.files = {bad.string()}; });
+  App& app = h.app();
+  const replan::ui::AppMessage* e = lastError(app);
+  REQUIRE(e != nullptr);
+  CHECK(e->text.find(bad.string() + ":2:") != std::string::npos);
+  CHECK(app.message().find(":2:") != std::string::npos);
+  CHECK(app.lesson() == nullptr);
+  h.key(replan::ui::key::Space);  // plays the map it kept
+  h.frames(3);
+  CHECK(app.pane(0).active());
+}
