@@ -32,8 +32,10 @@ RunConfig configOf(const Lesson& lesson, const LessonPane& pane) {
 
 bool App::openLesson(const std::string& path) {
   std::unique_ptr<Lesson> lesson;
+  Document d;
   try {
     lesson = std::make_unique<Lesson>(loadLesson(path));
+    if (!lesson->costsPath.empty()) d.costs = loadTerrainCosts(lesson->costsPath);  // the letters of its terrain
   } catch (const std::exception& e) {  // MapError "file:line: reason"; the document stays as it was
     reportError(std::string("cannot open lesson: ") + e.what());
     return false;
@@ -41,7 +43,6 @@ bool App::openLesson(const std::string& path) {
   resetRun();
   lesson_.reset();
   player_.reset();
-  Document d;
   d.grid = lesson->world;
   d.start = lesson->start;
   d.goal = lesson->goal;  // untitled: Save asks for a map name, never writes over the lesson
