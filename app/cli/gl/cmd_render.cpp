@@ -1,9 +1,12 @@
 // replan-cli render: runs one or more planners through a navigation (side by
 // side, stepped together) and writes PNG frames drawn headlessly (OSMesa)
-// with the same render/ code as the GUI.
+// with the same render/ code as the GUI. With --lesson the lesson sets up
+// the run and render::LessonPlayer steps it, as the GUI plays it.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -25,9 +28,12 @@
 #include "output.h"
 #include "png.h"
 #include "progress.h"
+#include "replan/lesson.h"
 #include "replan/map_io.h"
 #include "replan/registry.h"
+#include "replan/render/caption.h"
 #include "replan/render/draw.h"
+#include "replan/render/lesson_player.h"
 #include "replan/world_changes.h"
 #include "video_out.h"
 #include "async_video_writer.h"
@@ -57,22 +63,44 @@ std::string frameName(uint64_t i) {
   return buf;
 }
 
+// The options a lesson sets itself.
+const char* const kLessonSets[] = {"map", "start", "goal", "planner", "changes", "sensor", "known",
+                                   "connectivity", "costs", "heuristic", "tie-break", "order"};
+
+// --out's default with --lesson: "<lesson name>-frames" in the current folder.
+std::string outOf(const Args& args) {
+  if (args.given("out")) return args.str("out");
+  if (!args.given("lesson")) throw ArgError("--out is required (or --lesson FILE)");
+  return fs::path(args.str("lesson")).stem().string() + "-frames";
+}
+
 int run(const Args& args) {
   // --- inputs -------------------------------------------------------------------
-  const Connectivity conn = connectivityOf(args);
-  const bool demo = !args.has("map");
+  std::optional<Lesson> lesson;
+  if (args.given("lesson")) {
+    for (const char* name : kLessonSets)
+      if (args.given(name)) throw ArgError(std::string("--") + name + ": the lesson sets it (--lesson)");
+    lesson = loadLesson(args.str("lesson"));  // a MapError FILE:LINE: exit 2
+  }
+  const Connectivity conn = lesson ? lesson->world.connectivity() : connectivityOf(args);
+  const bool demo = !lesson && !args.has("map");
   if (demo && args.has("costs")) throw ArgError("--costs: needs --map (the costs are for a map's letters)");
-  const std::vector<std::string> ids = args.list("planner");
+  std::vector<std::string> ids;
+  if (lesson)
+    for (const LessonPane& p : lesson->panes) ids.push_back(p.planner);
+  else
+    ids = args.list("planner");
   if (ids.size() > 4) throw ArgError("--planner: at most 4 planners side by side");
   std::vector<const PlannerInfo*> infos;
   for (const std::string& id : ids) {
     infos.push_back(&plannerById(id));
     requireConnectivity(*infos.back(), conn);
   }
-  const Grid world = demo ? headless::demoMap(conn) : loadMapOf(args, conn);
-  if (!demo && (!args.has("start") || !args.has("goal"))) throw ArgError("--start and --goal are required with --map");
-  const Point start = args.has("start") ? args.point("start") : headless::kDemoStart;
-  const Point goal = args.has("goal") ? args.point("goal") : headless::kDemoGoal;
+  const Grid world = lesson ? lesson->world : demo ? headless::demoMap(conn) : loadMapOf(args, conn);
+  if (!lesson && !demo && (!args.has("start") || !args.has("goal")))
+    throw ArgError("--start and --goal are required with --map");
+  const Point start = lesson ? lesson->start : args.has("start") ? args.point("start") : headless::kDemoStart;
+  const Point goal = lesson ? lesson->goal : args.has("goal") ? args.point("goal") : headless::kDemoGoal;
   for (const auto& [name, p] : {std::pair{"--start", start}, std::pair{"--goal", goal}}) {
     if (!world.inBounds(p))
       throw ArgError(std::string(name) + ": (" + std::to_string(p.x) + "," + std::to_string(p.y) +
@@ -93,8 +121,11 @@ int run(const Args& args) {
   std::vector<WorldChange> changes;
   if (args.has("changes")) changes = loadWorldChanges(args.str("changes"), &world);
   std::vector<SearchOptions> searches;  // per planner: a parameter one planner lacks is refused here, not mid-export
-  for (const PlannerInfo* info : infos) searches.push_back(searchOptionsOf(args, *info, infos.size() == 1));
-  const std::optional<video::Format> videoFormat = videoFormatOfOut("--out", args.str("out"));
+  if (!lesson)
+    for (const PlannerInfo* info : infos) searches.push_back(searchOptionsOf(args, *info, infos.size() == 1));
+  if (!lesson && args.given("pause-frames")) throw ArgError("--pause-frames: only with --lesson");
+  const std::string outArg = outOf(args);
+  const std::optional<video::Format> videoFormat = videoFormatOfOut("--out", outArg);
   int fps = 30;
   if (args.has("fps")) {
     if (!videoFormat) throw ArgError(std::string("--fps: only for a video file --out (") + video::kVideoExtensions + ")");
@@ -102,16 +133,24 @@ int run(const Args& args) {
     if (*videoFormat == video::Format::Gif && fps > video::VideoWriter::kMaxGifFps)
       throw ArgError("--fps " + std::to_string(fps) + ": a GIF plays at most " +
                      std::to_string(video::VideoWriter::kMaxGifFps) + " frames/s (its delays are in 1/100 s)");
+  } else if (lesson && videoFormat) {  // a lesson's video plays at the lesson's speed (one frame per step)
+    const int most = *videoFormat == video::Format::Gif ? video::VideoWriter::kMaxGifFps : video::VideoWriter::kMaxFps;
+    fps = static_cast<int>(std::clamp(std::lround(lesson->speed), static_cast<long>(video::VideoWriter::kMinFps),
+                                      static_cast<long>(most)));
   }
+  // A pause holds its frame about a second: --fps frames in a video, 30 PNG frames.
+  const uint64_t pauseFrames = args.given("pause-frames")
+                                   ? static_cast<uint64_t>(args.integer("pause-frames", 1, 100'000))
+                                   : static_cast<uint64_t>(videoFormat ? fps : 30);
   // Every option is checked: only now is anything created. Frames go to a
   // staging folder that replaces --out once the export is complete (a video
   // to a temporary file renamed into place).
   std::optional<ExportDir> out;
   fs::path outPath;
   if (videoFormat) {
-    outPath = prepareVideoFile("--out", args.str("out"));
+    outPath = prepareVideoFile("--out", outArg);
   } else {
-    out.emplace(ExportDir::prepare("--out", args.str("out"), isFrameName));
+    out.emplace(ExportDir::prepare("--out", outArg, isFrameName));
     outPath = out->target();
   }
   const fs::path& outDir = outPath;
@@ -126,7 +165,9 @@ int run(const Args& args) {
   auto makePanes = [&] {
     std::vector<std::unique_ptr<headless::NavPane>> made;
     for (size_t i = 0; i < infos.size(); ++i)
-      made.push_back(std::make_unique<headless::NavPane>(*infos[i], world, start, goal, searches[i], navOptions, changes));
+      made.push_back(lesson ? render::LessonPlayer::makeSession(*lesson, i)
+                            : std::make_unique<headless::NavPane>(*infos[i], world, start, goal, searches[i],
+                                                                  navOptions, changes));
     return made;
   };
   panes = makePanes();
@@ -139,13 +180,22 @@ int run(const Args& args) {
   uint64_t frames = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = processCpuSeconds();
-  auto writeFrame = [&] {
+  const render::LessonPlayer* shownLesson = nullptr;  // whose caption the frames show
+  // keepUpdated: the next frame shows this step's highlights again (a pause held).
+  auto writeFrame = [&](bool keepUpdated) {
     std::vector<render::GridScene> scenes;
     for (auto& p : panes) scenes.push_back(p->scene());
     std::vector<render::PaneInput> inputs;
     for (size_t i = 0; i < panes.size(); ++i) inputs.push_back({&scenes[i], &renderers[i], {}});
     ImDrawList* dl = gl.beginFrame();
-    render::drawFrame(dl, {{0, 0}, {static_cast<float>(width), static_cast<float>(height)}}, inputs, style, legend);
+    render::Rect area{{0, 0}, {static_cast<float>(width), static_cast<float>(height)}};
+    if (lesson) {  // the caption strip over the panes
+      const float h = render::captionHeight(style);
+      render::drawCaption(dl, {area.min, {area.max.x, area.min.y + h}}, shownLesson ? shownLesson->caption() : "",
+                          style);
+      area.min.y += h;
+    }
+    render::drawFrame(dl, area, inputs, style, legend);
     const std::vector<uint8_t>& px = gl.endFrame(style.theme.background);
     if (videoOut) {
       std::vector<uint8_t> copy = videoOut->takeBuffer();
@@ -159,10 +209,12 @@ int run(const Args& args) {
       writer.write((out->staging() / frameName(frames)).string(), std::move(copy), width, height);
       ++frames;
     }
-    for (auto& p : panes) p->clearUpdated();
+    if (!keepUpdated)
+      for (auto& p : panes) p->clearUpdated();
   };
   // Steps `ps` through the run, calling `frame` for every frame exported.
-  auto play = [&](std::vector<std::unique_ptr<headless::NavPane>>& ps, const std::function<void()>& frame) {
+  using FrameFn = std::function<void(bool keepUpdated)>;
+  auto play = [&](std::vector<std::unique_ptr<headless::NavPane>>& ps, const FrameFn& frame) {
     auto allDone = [&] {
       for (auto& p : ps)
         if (!p->done()) return false;
@@ -170,7 +222,7 @@ int run(const Args& args) {
     };
     uint64_t ticks = 0, ticksSinceFrame = 1, emitted = 0;
     auto emit = [&] {
-      frame();
+      frame(false);
       ++emitted;
       ticksSinceFrame = 0;
     };
@@ -188,19 +240,58 @@ int run(const Args& args) {
       emit();
     }
   };
+  // A lesson: one tick = one LessonPlayer::step() over `ps`; a frame every
+  // --every ticks and at every pause, held for --pause-frames frames (the
+  // pause's own frame included), then the export resumes.
+  auto playLesson = [&](std::vector<std::unique_ptr<headless::NavPane>>& ps, const FrameFn& frame) {
+    std::vector<render::RunSession*> sessions;
+    for (auto& p : ps) sessions.push_back(p.get());
+    render::LessonPlayer player(*lesson, std::move(sessions));
+    shownLesson = &player;
+    uint64_t ticks = 0, ticksSinceFrame = 1, emitted = 0;
+    auto emit = [&](bool keepUpdated) {
+      frame(keepUpdated);
+      ++emitted;
+      ticksSinceFrame = 0;
+    };
+    auto holdPause = [&] {
+      if (!player.paused()) return;
+      for (uint64_t k = 1; k < pauseFrames && emitted + 1 < maxFrames; ++k) emit(true);
+      for (auto& p : ps) p->clearUpdated();
+      player.resume();
+    };
+    if (maxFrames > 1) emit(player.paused());
+    holdPause();
+    while (!player.finished()) {
+      player.step();
+      ++ticks;
+      ++ticksSinceFrame;
+      const bool atPause = player.paused();
+      if ((ticks % every == 0 || atPause) && emitted + 1 < maxFrames && !player.finished()) emit(atPause);
+      holdPause();
+    }
+    if (ticksSinceFrame > 0) {  // the final state, as without a lesson
+      for (auto& p : ps) p->clearUpdated();
+      emit(false);
+    }
+    shownLesson = nullptr;
+  };
 
   try {
     if (videoFormat) {
       {
         auto dry = makePanes();  // the planners alone are fast next to drawing and encoding
-        play(dry, [&] { ++totalFrames; });
+        const FrameFn count = [&](bool) { ++totalFrames; };
+        if (lesson) playLesson(dry, count);
+        else play(dry, count);
       }
       video::VideoOptions vo;
       vo.fps = fps;
       vo.note = [](const std::string& text) { std::cerr << "replan-cli render: note: " << text << "\n"; };
       videoOut = std::make_unique<video::AsyncVideoWriter>(outPath.string(), width, height, vo);
     }
-    play(panes, writeFrame);
+    if (lesson) playLesson(panes, writeFrame);
+    else play(panes, writeFrame);
     if (videoOut) videoOut->finish();
     writer.finish();
     progress.finish();
@@ -260,9 +351,15 @@ int cmdRender(int argc, char** argv) {
       .optional("start", "X,Y", "start cell, x = column, y = row (required with --map; demo: 2,8)")
       .optional("goal", "X,Y", "goal cell (required with --map; demo: 21,8)")
       .optional("planner", "ID[,ID...]", "planner id(s); 2 to 4 ids run side by side, stepped together", demoPlanner().id)
-      .required("out", "DIR|FILE", "folder for frame_00000.png, frame_00001.png, ...; replaced as a whole once the "
+      .optional("out", "DIR|FILE", "folder for frame_00000.png, frame_00001.png, ...; replaced as a whole once the "
                                    "export is complete, so it must be new, empty or hold only an earlier export's "
-                                   "frames. Or a video file: .mp4 (H.264), .webm (VP9) or .gif, written once complete")
+                                   "frames. Or a video file: .mp4 (H.264), .webm (VP9) or .gif, written once complete. "
+                                   "Required without --lesson; with it the default is the folder NAME-frames for "
+                                   "NAME.lesson")
+      .optional("lesson", "FILE", "play a .lesson file: its map, panes, settings and changes, its captions in a line "
+                                  "over the panes; a bad lesson is exit 2 with FILE:LINE: reason")
+      .optional("pause-frames", "N", "with --lesson: a pause holds its frame for N frames (default: one second, 30 "
+                                     "PNG frames or --fps frames of a video)")
       .optional("fps", "N", "frames per second of a video file (1..120; GIF 1..50; default 30)")
       .optional("size", "WxH", "image size in pixels", "800x800")
       .optional("every", "K", "one frame every K steps (a step = one expansion or one agent move)", "1")
@@ -276,6 +373,10 @@ int cmdRender(int argc, char** argv) {
   addConnectivityOption(args);
   addCostsOption(args);
   addSearchOptions(args);
+  args.note("With --lesson, one frame per lesson step (every pane that is not held at a pause makes one expansion "
+            "step, see render/lesson_player.h), every --every steps and at every pause; the map, planner and run "
+            "options come from the lesson and may not be given. A lesson's video plays at the lesson's speed "
+            "(--fps = speed steps/s, within the format's range) unless --fps is given.");
   args.note("Without --map, `replan-cli render --out frames` exports the demo: D* Lite walking into two walls it "
             "could not see and repairing its plan; `--out run.mp4` (or .webm, .gif) makes it one video file.\nPrints "
             "the number of frames and their folder or file on stdout; per planner outcome and frames/s on stderr, and "

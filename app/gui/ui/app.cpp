@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "capture.h"
+#include "replan/render/caption.h"
 #include "replan/map_io.h"
 
 namespace fs = std::filesystem;
@@ -79,9 +80,12 @@ bool App::allDone() const {
 }
 
 void App::startRuns() {
-  for (auto& p : panes_) {
-    if (!p->run.start(doc_.grid, doc_.start, doc_.goal))
-      setMessage("cannot start " + p->run.displayName() + ": " + p->run.error());
+  if (lesson_) {
+    startLessonRuns();
+  } else {
+    for (auto& p : panes_)
+      if (!p->run.start(doc_.grid, doc_.start, doc_.goal))
+        setMessage("cannot start " + p->run.displayName() + ": " + p->run.error());
   }
   summaryShownForRun_ = false;
   showSummary_ = false;
@@ -90,9 +94,14 @@ void App::startRuns() {
 }
 
 void App::play() {
-  if (!anyActive() || allDone()) startRuns();
-  playing_ = !allDone();
   runToEnd_ = false;
+  if (player_ && player_->paused()) {  // Space at a lesson's pause: go on from there
+    resumeLesson();
+    playing_ = !allDone() && !player_->paused();
+    return;
+  }
+  if (!anyActive() || allDone()) startRuns();
+  playing_ = !allDone() && !(player_ && player_->paused());
 }
 
 void App::pause() {
@@ -111,6 +120,18 @@ void App::stepOnce(Granularity g) {
     startRuns();
     if (g == Granularity::Expansion) return;  // starting shows the first search's initial state
   }
+  if (player_) {  // a lesson steps through its player: its changes, captions and pauses
+    auto moves = [&] {
+      uint64_t m = 0;
+      for (const auto& p : panes_) m += p->run.result().moves;
+      return m;
+    };
+    const uint64_t before = moves();
+    do stepLesson();
+    while (g == Granularity::Move && !player_->paused() && !player_->finished() && moves() == before);
+    if (recording_) captureRecordingFrame();
+    return;
+  }
   for (auto& p : panes_) p->run.beginTick();
   for (auto& p : panes_) {
     p->run.setNarrate(true);
@@ -127,6 +148,7 @@ void App::runToEnd() {
 
 void App::resetRun() {
   pause();
+  player_.reset();
   for (auto& p : panes_) p->run.stop();
   showSummary_ = false;
   setMessage("run reset");
@@ -155,6 +177,12 @@ void App::advance(int steps, bool narrate) {
   const Granularity g = runToEnd_ ? Granularity::Move : granularity_;
   for (auto& p : panes_) p->run.setNarrate(narrate);
   for (int i = 0; i < steps; ++i) {
+    if (player_) {  // one lesson step; a pause stops the playback
+      player_->step();
+      noteLessonPause();
+      if (player_->paused() || player_->finished()) break;
+      continue;
+    }
     for (auto& p : panes_) {
       p->run.beginTick();  // highlight what the last step changed, not the whole frame's work
       p->run.step(g);
@@ -369,6 +397,7 @@ void App::redo() {
 
 void App::replaceGrid(Grid g, Point start, Point goal, const std::string& label,
                       const std::optional<TerrainCosts>& costs) {
+  closeLesson("the map was replaced (" + label + ")");
   placeEndpoints(g, start, goal);
   Edit e;
   e.label = label;
@@ -422,6 +451,7 @@ void App::applyRunConfig(const std::function<void(RunConfig&)>& change) {
   for (auto& p : panes_) {
     RunConfig c = p->run.config();
     change(c);
+    if (!(c == p->run.config())) closeLesson("the run options changed");
     p->run.setConfig(c);
   }
   if (wasActive && !anyActive()) {
@@ -444,6 +474,7 @@ void App::setPanePlanner(int pane, const std::string& plannerId) {
   if (c.plannerId == plannerId) return;
   c.plannerId = plannerId;
   c.params.clear();
+  closeLesson("another planner was chosen");
   const bool wasActive = anyActive();
   // Panes step together, so changing one planner restarts them all.
   panes_[static_cast<size_t>(pane)]->run.setConfig(c);
@@ -454,6 +485,7 @@ void App::setPanePlanner(int pane, const std::string& plannerId) {
 void App::setPaneCount(int n) {
   n = std::clamp(n, 1, 4);
   if (n == paneCount()) return;
+  closeLesson("the number of panes changed");
   resetRun();
   const std::vector<std::string> defaults = defaultComparePlanners();
   while (paneCount() < n) {
@@ -562,7 +594,8 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
   const float pad = 6.0f;
   const int w = std::max(64, static_cast<int>(area.width() + 2 * pad));
   const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), static_cast<float>(w) - 2 * pad, style, legendKeys).y;
-  const int h = std::max(64, static_cast<int>(area.height() + legendH + 3 * pad));
+  const float captionH = lesson_ ? render::captionHeight(style) : 0.0f;  // a lesson's caption on top
+  const int h = std::max(64, static_cast<int>(captionH + area.height() + legendH + 3 * pad));
   while (captureRenderers_.size() < panes_.size()) captureRenderers_.push_back(std::make_unique<render::GridRenderer>());
   std::vector<render::Rect> rects;
   if (panes_[0]->rect.width() > 16) {
@@ -570,16 +603,19 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
   } else {
     rects = render::layoutPanes(area, paneCount());
   }
-  const ImVec2 shift(pad - area.min.x, pad - area.min.y);
+  const ImVec2 shift(pad - area.min.x, captionH + pad - area.min.y);
   const auto rgba = captureDrawing(w, h, style.theme.background, [&](ImDrawList* dl) {
     dl->AddRectFilled(ImVec2(0, 0), ImVec2(static_cast<float>(w), static_cast<float>(h)), style.theme.background);
+    if (lesson_)
+      render::drawCaption(dl, {{0, 0}, {static_cast<float>(w), captionH}}, player_ ? player_->caption() : "", style);
     for (size_t i = 0; i < panes_.size(); ++i) {
       const render::GridScene scene = sceneFor(*panes_[i]);
       const render::Rect r{{rects[i].min.x + shift.x, rects[i].min.y + shift.y},
                            {rects[i].max.x + shift.x, rects[i].max.y + shift.y}};
       render::drawPane(dl, r, scene, view_, *captureRenderers_[i], style);
     }
-    render::drawLegend(dl, ImVec2(pad, area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style, legendKeys);
+    render::drawLegend(dl, ImVec2(pad, captionH + area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style,
+                       legendKeys);
   });
   width = w;
   height = h;

@@ -82,8 +82,9 @@ void App::drawGridWindow(const render::Rect& area) {
   legendKeys.addTerrain(doc_.grid, &doc_.costs);
   const float legendW = area.width() - 2 * pad;
   const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), legendW, style, legendKeys).y;
-  const render::Rect panesArea{{area.min.x + pad, area.min.y + pad},
-                               {area.max.x - pad, area.max.y - statusH - tableH - summaryH - legendH - 2 * pad}};
+  render::Rect panesArea{{area.min.x + pad, area.min.y + pad},
+                         {area.max.x - pad, area.max.y - statusH - tableH - summaryH - legendH - 2 * pad}};
+  if (lesson_) panesArea.min.y = drawLessonCaption(dl, panesArea, style);  // the lesson's caption line
   panesArea_ = panesArea;
   const std::vector<render::Rect> rects = render::layoutPanes(panesArea, paneCount());
   for (int i = 0; i < paneCount(); ++i) {
