@@ -49,3 +49,6 @@ shot() {
 shot 1600 900 "$out/compare-1600x900.png" "End wait2" --planner astar,dstar-lite --unknown "$maps/demo.map"
 # Presentation mode (light theme, larger numbers and markers): A* ten moves into its run, two zoom steps in.
 shot 1280 720 "$out/presentation-1280x720.png" "p m m m m m m m m m m equal equal" --planner astar --known "$maps/demo.map"
+# A lesson in presentation mode: lesson 2 played to its second pause (the agents have just sensed the wall).
+lessons=$(cd "$(dirname "$0")/../assets/lessons" && pwd)
+shot 1280 720 "$out/lesson-presentation-1280x720.png" "p wait4 space wait3" "$lessons/02-replan-vs-repair.lesson"
