@@ -25,7 +25,7 @@ foreach(src ${REPLAN_CORE_TESTS})
     REPLAN_CLI="$<TARGET_FILE:replan-cli>")
   add_dependencies(${name} replan-cli)
   add_dependencies(replan_core_tests ${name})
-  catch_discover_tests(${name} PROPERTIES TIMEOUT 600 LABELS core)
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600 LABELS core)
 endforeach()
 
 # Area-specific test lists (render snapshots, GUI), each owned with its area.

@@ -319,7 +319,7 @@ TEST_CASE("terrain study: reproducible, the cost changes happen during the runs,
   CHECK(applied * 10 >= 9 * 6 * a.size());
 }
 
-TEST_CASE("bench --terrain --cost-changes prints the three tables for the default planners; bad options are exit 2") {
+TEST_CASE("bench --terrain --cost-changes prints the three tables for the default planners, bad options are exit 2") {
   const cli_test::Run md = runCli("bench --terrain --cost-changes 4 --sizes 10,20 --seeds 2");
   REQUIRE(md.code == 0);
   for (const char* title : {"### Planning time (ms)", "### Expanded nodes", "### Trajectory cost"})

@@ -135,7 +135,7 @@ TEST_CASE("ara-star: the descriptor is a static anytime planner bounded by epsil
     CHECK(info->pseudo.line(k) >= 0);
 }
 
-TEST_CASE("ara-star: every solution is valid and within its epsilon; epsilons fall to 1, which is optimal") {
+TEST_CASE("ara-star: every solution is valid and within its epsilon, epsilons fall to 1, which is optimal") {
   const auto worlds = test_worlds::randomWorlds(test_scale::scaled(300), 7301, {1, 40, 0.0, 0.4});
   auto p = make("ara-star");
   for (auto [epsilon, step] : kSchedules) {
@@ -315,7 +315,7 @@ TEST_CASE("ara-star: after the start moves, replan searches afresh from it at th
   REQUIRE(moved > static_cast<int>(worlds.size()) / 2);
 }
 
-TEST_CASE("ara-star: after a cell changes, replan searches afresh on the new grid; a no-op change reuses") {
+TEST_CASE("ara-star: after a cell changes, replan searches afresh on the new grid, a no-op change reuses") {
   const auto worlds = test_worlds::randomWorlds(test_scale::scaled(150), 7308, {5, 40, 0.0, 0.3});
   auto p = make("ara-star"), fresh = make("ara-star");
   int changed = 0;

@@ -306,7 +306,7 @@ TEST_CASE("step() until done and run() give the same searches, one expansion per
   }
 }
 
-TEST_CASE("start == goal is a one-cell path; a blocked or outside end is NoPath") {
+TEST_CASE("start == goal is a one-cell path, a blocked or outside end is NoPath") {
   Grid g(6, 5, Connectivity::Four);
   g.setBlocked(Point{2, 2}, true);
   for (const char* id : {"bidir-astar", "bidir-bfs"}) {

@@ -71,7 +71,7 @@ TEST_CASE("dstar: after repairs of cost rises and falls, h(agent) is the weighte
   }
 }
 
-TEST_CASE("ad-star: a dearer path is a significant change only past eps0 times its cost; a cheaper one never") {
+TEST_CASE("ad-star: a dearer path is a significant change only past eps0 times its cost, a cheaper one never") {
   // One corridor, so the path cannot step aside, and one dear cell off it, so
   // the grid has terrain from the start (terrain appearing on a unit-cost
   // grid is a new map: AD* starts again at eps0).

@@ -298,7 +298,7 @@ TEST_CASE("h shown on terrain is the octile distance times the smallest cost") {
   }
 }
 
-TEST_CASE("navigating weighted terrain: known or fully sensed, the trajectory is the cheapest; else it arrives") {
+TEST_CASE("navigating weighted terrain: known or fully sensed, the trajectory is the cheapest, else it arrives") {
   const auto worlds = weightedWorlds(test_scale::scaled(80), 2024);
   for (const PlannerInfo* info : terrainPlanners())
     for (const auto& w : worlds) {

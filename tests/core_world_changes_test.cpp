@@ -50,7 +50,7 @@ TEST_CASE("world changes: a good file with comments, blank lines, CRLF and spaci
   CHECK(changes[3] == WorldChange{18446744073709551615ull, {0, 0}, false, 7, {}});
 }
 
-TEST_CASE("world changes: cost lines carry the exact cost; 0 is blocked") {
+TEST_CASE("world changes: cost lines carry the exact cost, 0 is blocked") {
   const Grid grid(20, 10);
   const auto changes = parse("at 2 cost 4,5 7\nat 3 cost 4 , 5 0 # wall\r\nat 4 cost 19,9 255\nat 5 cost 0,0 1\n", &grid);
   REQUIRE(changes.size() == 4);
@@ -264,7 +264,7 @@ TEST_CASE("world changes: a script applies each change once, when the move count
   CHECK_FALSE(script.finished());
 }
 
-TEST_CASE("world changes: cost lines set the true cost; free keeps a passable cell's cost") {
+TEST_CASE("world changes: cost lines set the true cost, free keeps a passable cell's cost") {
   Grid world(10, 3, Connectivity::Four);
   world.setCost(Point{5, 0}, 4);
   auto planner = makePlanner("astar");

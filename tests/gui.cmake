@@ -14,7 +14,7 @@ if(TARGET replan_ui AND TARGET replan_headless)
     if(name STREQUAL "gui_record_video_test")  # decodes the recording with libavformat/libavcodec
       target_link_libraries(${name} PRIVATE PkgConfig::LIBAV)
     endif()
-    catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
+    catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
 

@@ -42,7 +42,7 @@ const replan::ui::AppMessage* lastError(const App& app) {
 
 }  // namespace
 
-TEST_CASE("a lesson from the command line plays to its first pause; Space resumes", "[gui][lesson]") {
+TEST_CASE("a lesson from the command line plays to its first pause, Space resumes", "[gui][lesson]") {
   Harness h(1280, 800, "", [](replan::ui::AppOptions& o) { o.files = {kLesson}; });
   App& app = h.app();
   REQUIRE(app.lesson() != nullptr);
@@ -94,7 +94,7 @@ TEST_CASE("a lesson from the command line plays to its first pause; Space resume
   CHECK(app.pane(0).result().moves == 0);
 }
 
-TEST_CASE("File > Open and recent files open a lesson; another map closes it", "[gui][lesson]") {
+TEST_CASE("File > Open and recent files open a lesson, another map closes it", "[gui][lesson]") {
   Harness h;
   App& app = h.app();
   app.requestOpen(kLesson);  // what the file dialog and Open recent call
@@ -133,7 +133,7 @@ TEST_CASE("File > Open and recent files open a lesson; another map closes it", "
   CHECK(app.lesson() == nullptr);
 }
 
-TEST_CASE("a bad lesson shows file:line and keeps the document; unsaved edits are asked about first", "[gui][lesson]") {
+TEST_CASE("a bad lesson shows file:line and keeps the document, unsaved edits are asked about first", "[gui][lesson]") {
   const fs::path bad = scratchDir() / "bad.lesson";
   std::ofstream(bad) << "map_ascii = '''\n...\n'''\nstart = [0, 0]\ngoal = [2, 0]\n[[pane]]\nplanner = \"no-such\"\n";
   Harness h;

@@ -48,7 +48,7 @@ int costIn(const Grid& g, int x0, int x1, int y, int cost) {
 
 }  // namespace
 
-TEST_CASE("the terrain brush paints a letter's cost; undo, walls over terrain and erasing give it back") {
+TEST_CASE("the terrain brush paints a letter's cost, undo, walls over terrain and erasing give it back") {
   Harness h;
   emptyGrid(h, 20, 12, {0, 0}, {19, 11});
   h.moveTo(h.cellCenter({0, 11}));
@@ -172,7 +172,7 @@ TEST_CASE("a map with terrain saves .map and .costs together and opens again the
   REQUIRE(files == 3);  // .map, .map.start.scen, .map.costs
 }
 
-TEST_CASE("a costs file is loaded for the map; letters it lacks and bad lines are file:line errors, never a crash") {
+TEST_CASE("a costs file is loaded for the map, letters it lacks and bad lines are file:line errors, never a crash") {
   Harness h;
   const fs::path dir = scratch("costs");
   const fs::path map = dir / "swamp.map";

@@ -525,7 +525,7 @@ std::vector<std::string> cycleOrder(Connectivity c) {
 
 }  // namespace
 
-TEST_CASE("Esc closes an open menu; any other key closes it and acts") {
+TEST_CASE("Esc closes an open menu, any other key closes it and acts") {
   Harness h;
   emptyGrid(h, 20, 12, {1, 5}, {18, 5});
   openFileMenu(h);
@@ -723,7 +723,7 @@ TEST_CASE("F1's help lists every binding of the key table the dispatcher reads, 
   REQUIRE(h.app().helpDrawn().empty());
 }
 
-TEST_CASE("a text field keeps its keys; Ctrl+Q still reaches the app from it") {
+TEST_CASE("a text field keeps its keys, Ctrl+Q still reaches the app from it") {
   Harness h;
   emptyGrid(h, 20, 12, {1, 5}, {18, 5});
   h.app().setPanePlanner(0, "wastar");  // a planner with a parameter: a number field under the planner combo

@@ -16,6 +16,6 @@ if(TARGET replan_headless)
     if(name MATCHES "^render_(video|lesson_export)_test$")  # decodes what it checks with libavformat/libavcodec
       target_link_libraries(${name} PRIVATE replan_video PkgConfig::LIBAV)
     endif()
-    catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
+    catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
   endforeach()
 endif()

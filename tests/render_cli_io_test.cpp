@@ -194,7 +194,7 @@ TEST_CASE("render on a full disk stops at the first failed frame, exit 1, the ea
   CHECK(snapshot(disk.path) == before);
 }
 
-TEST_CASE("render killed mid-export leaves the earlier export intact; the next export removes the stale staging",
+TEST_CASE("render killed mid-export leaves the earlier export intact, the next export removes the stale staging",
           "[render][cli][io]") {
   const fs::path parent = scratch() / "killed", dir = parent / "frames";
   smallExport(dir);

@@ -94,7 +94,7 @@ TEST_CASE("render runs 2 to 4 planners side by side, stepped together", "[render
   requireImage(files.back(), 480, 320);
 }
 
-TEST_CASE("render --every K and --max-frames bound the frames; the final frame is kept", "[render][cli]") {
+TEST_CASE("render --every K and --max-frames bound the frames, the final frame is kept", "[render][cli]") {
   const fs::path all = scratch() / "every1", tenth = scratch() / "every10", capped = scratch() / "capped";
   REQUIRE(cli({"render", "--size", "128x128", "--out", all.string()}).code == 0);
   REQUIRE(cli({"render", "--size", "128x128", "--every", "10", "--out", tenth.string()}).code == 0);
@@ -135,7 +135,7 @@ TEST_CASE("render with a map file, light theme, known world, 4-connected", "[ren
   requireImage(frames(dir).back(), 300, 300);
 }
 
-TEST_CASE("render --costs runs on the map's terrain; cost lines of --changes apply",
+TEST_CASE("render --costs runs on the map's terrain, cost lines of --changes apply",
           "[render][cli]") {
   // A corridor through two cells of cost 5; a move pays the mean of its two cells: 1 + 3 + 5 + 3 + 1 + 1 + 1 = 15.
   const fs::path map = scratch() / "corridor.map", costs = scratch() / "corridor.costs",

@@ -93,7 +93,7 @@ TEST_CASE("render --lesson to a video plays at the lesson's speed, a pause held 
   CHECK(p.rate.num == 2 * p.rate.den);
 }
 
-TEST_CASE("render --lesson: the default folder is NAME-frames; the run options are the lesson's", "[render][lesson]") {
+TEST_CASE("render --lesson: the default folder is NAME-frames, the run options are the lesson's", "[render][lesson]") {
   const fs::path work = scratch() / "default-out";
   fs::create_directories(work);
   const Run r = cli({"render", "--lesson", kLessons + "01-astar-fgh.lesson", "--size", "200x150", "--every", "50",

@@ -51,7 +51,7 @@ TEST_CASE("a step highlights the cells its events drew anew, each once, not the 
   CHECK(run.updated().empty());
 }
 
-TEST_CASE("a scripted change highlights its cell when it changes the world; a refused one is reported", "[render][session]") {
+TEST_CASE("a scripted change highlights its cell when it changes the world, a refused one is reported", "[render][session]") {
   const Grid g = corridor();
   const std::vector<WorldChange> changes = {{1, {6, 0}, true, 1, {}}, {1, {11, 1}, true, 2, {}}, {1, {7, 0}, false, 3, {}}};
   RunSession run(*findPlanner("dstar-lite"), g, {0, 1}, {11, 1}, {}, unknownWorld(), changes);

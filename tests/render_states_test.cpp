@@ -187,7 +187,7 @@ TEST_CASE("new states: cells the agent has not sensed are dimmed, and the revisi
   CHECK(r.markedCells() == std::vector<Cell>{3});
 }
 
-TEST_CASE("a marked cell on a zoomed-out grid gets a ring; many marked cells do not", "[render]") {
+TEST_CASE("a marked cell on a zoomed-out grid gets a ring, many marked cells do not", "[render]") {
   const int side = 300, px = 150;  // half a pixel per cell
   headless::OffscreenContext gl(px, px);
   Grid world(side, side);

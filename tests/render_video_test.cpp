@@ -224,7 +224,7 @@ TEST_CASE("render to a video on a full disk: exit 1, the earlier file unchanged,
   }
 }
 
-TEST_CASE("VideoWriter: the file appears only at finish(); a writer dropped unfinished leaves nothing",
+TEST_CASE("VideoWriter: the file appears only at finish(), a writer dropped unfinished leaves nothing",
           "[render][video]") {
   const fs::path dir = scratch() / "writer";
   fs::create_directories(dir);
@@ -285,7 +285,7 @@ TEST_CASE("VideoWriter falls back to the next encoder with a note (MPEG-4 part 2
   CHECK(left == std::vector<std::string>{"f.mp4"});  // no temporary file of the failed one
 }
 
-TEST_CASE("AsyncVideoWriter encodes every queued frame in order; dropped unfinished it leaves nothing",
+TEST_CASE("AsyncVideoWriter encodes every queued frame in order, dropped unfinished it leaves nothing",
           "[render][video]") {
   const fs::path dir = scratch() / "async";
   fs::create_directories(dir);

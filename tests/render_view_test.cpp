@@ -315,7 +315,7 @@ TEST_CASE("the grid texture shows in the frame, one texel per cell", "[render]")
   CHECK(at({xf.cellMax({4, 7}).x, xf.cellMin({4, 7}).y}) == st.theme.freeCell);
 }
 
-TEST_CASE("an unchanged revision skips the recolour; changed rows reach the texture", "[render]") {
+TEST_CASE("an unchanged revision skips the recolour, changed rows reach the texture", "[render]") {
   headless::OffscreenContext gl(100, 100);
   Grid world(10, 10);
   GridScene scene;
