@@ -28,8 +28,11 @@ constexpr size_t kMaxMessages = 500;
 std::string pointText(Point p) { return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; }
 }  // namespace
 
-App::App(AppOptions options) : options_(std::move(options)) {
-  configDir_ = options_.configDir.empty() ? defaultConfigDir() : options_.configDir;
+App::App(AppOptions options)
+    : options_(std::move(options)),
+      configDir_(options_.configDir.empty() ? defaultConfigDir() : options_.configDir),
+      autosave_(configDir_, notes()),
+      recorder_(notes(), [this](int& w, int& h) { return capturePanes(w, h); }) {
   std::string settingsProblem;
   if (options_.persist) settings_ = loadSettings(settingsPath(), &settingsProblem);
   RunConfig cfg;
@@ -51,14 +54,8 @@ App::App(AppOptions options) : options_(std::move(options)) {
     openFile(options_.files.front());
     if (options_.files.size() > 1) setMessage(message_ + " (only the first file is opened)");
   }
-  if (options_.persist) {
-    // Temporary files of saves that were killed (a crash, a power cut) are never needed again.
-    const auto stale = removeStaleTempFiles(configDir_);
-    if (!stale.empty())
-      inform("removed " + std::to_string(stale.size()) + " leftover temporary file(s) of killed saves from " +
-             configDir_);
-  }
-  if (std::error_code ec; options_.persist && fs::exists(autosavePath(), ec)) {
+  if (options_.persist) autosave_.removeLeftovers();  // of saves that were killed: never needed again
+  if (options_.persist && autosave_.exists()) {
     offerAutosave_ = true;
     openAutosavePopup_ = true;
   }
@@ -66,6 +63,11 @@ App::App(AppOptions options) : options_(std::move(options)) {
 }
 
 App::~App() { shutdown(); }
+
+Notes App::notes() {
+  return {[this](std::string m) { setMessage(std::move(m)); }, [this](std::string m) { inform(std::move(m)); },
+          [this](std::string m) { reportError(std::move(m)); }};
+}
 
 std::string App::windowTitle() const { return "replan - " + doc_.displayName() + (doc_.dirty ? "*" : ""); }
 
@@ -90,7 +92,7 @@ void App::startRuns() {
   summaryShownForRun_ = false;
   showSummary_ = false;
   stepCredit_ = 0.0;
-  if (recording_) captureRecordingFrame();
+  if (recorder_.active()) captureRecordingFrame();
 }
 
 void App::play() {
@@ -129,7 +131,7 @@ void App::stepOnce(Granularity g) {
     const uint64_t before = moves();
     do stepLesson();
     while (g == Granularity::Move && !player_->paused() && !player_->finished() && moves() == before);
-    if (recording_) captureRecordingFrame();
+    if (recorder_.active()) captureRecordingFrame();
     return;
   }
   for (auto& p : panes_) p->run.beginTick();
@@ -137,7 +139,7 @@ void App::stepOnce(Granularity g) {
     p->run.setNarrate(true);
     p->run.step(g);
   }
-  if (recording_) captureRecordingFrame();
+  if (recorder_.active()) captureRecordingFrame();
 }
 
 void App::runToEnd() {
@@ -195,7 +197,7 @@ void App::advance(int steps, bool narrate) {
     }
   }
   lastStepMillis_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (recording_) captureRecordingFrame();
+  if (recorder_.active()) captureRecordingFrame();
 }
 
 double App::stepBudgetMillis() const {
@@ -623,78 +625,16 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
 }
 
 void App::captureRecordingFrame() {
-  if (!recording_ || panes_.empty()) return;
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%05d.png", recordFrame_);
-  try {
-    if (recordingVideo_) {
-      int w = 0, h = 0;
-      const std::vector<uint8_t> rgba = capturePanes(w, h);
-      if (!recordVideo_) {  // the first frame's size is the video's; later frames are scaled to it
-        video::VideoOptions options;
-        options.fps = std::clamp(static_cast<int>(std::lround(settings_.speed)), video::VideoWriter::kMinFps,
-                                 video::VideoWriter::kMaxGifFps);  // plays at the speed it was watched
-        recordVideo_ = std::make_unique<video::VideoWriter>(recordDir_, w, h, options);
-      }
-      recordVideo_->addFrame(rgba.data(), w, h);
-    } else {
-      writePanesPng((fs::path(recordDir_) / name).string());
-    }
-    ++recordFrame_;
-  } catch (const std::exception& e) {
-    recording_ = false;
-    recordVideo_.reset();  // removes its unfinished file
-    reportError("recording stopped after " + std::to_string(recordFrame_) + " frames: " + e.what());
-  }
+  if (!panes_.empty()) recorder_.captureFrame();
 }
 
 void App::startRecording(const std::string& dir) {
-  std::error_code ec;
-  if (video::formatForPath(dir) && !fs::is_directory(dir, ec)) {
-    const fs::path parent = fs::absolute(dir, ec).parent_path();
-    if (!fs::is_directory(parent, ec)) {
-      reportError("cannot record into " + dir + ": " + parent.string() + " is not a folder");
-      return;
-    }
-    recordDir_ = dir;
-    settings_.recordDir = parent.string();
-    recording_ = true;
-    recordingVideo_ = true;
-    recordVideo_.reset();
-    recordFrame_ = 0;
-    setMessage("recording into " + dir + " (one frame per step; written when the recording stops)");
-    captureRecordingFrame();
-    return;
-  }
-  recordingVideo_ = false;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir)) {
-    reportError("cannot record into " + dir + (ec ? ": " + ec.message() : ": not a folder"));
-    return;
-  }
-  recordDir_ = dir;
-  settings_.recordDir = dir;
-  recording_ = true;
-  recordFrame_ = 0;
-  setMessage("recording frames into " + dir + " (one per step)");
-  captureRecordingFrame();  // a folder that cannot be written stops the recording here, with the reason
+  const int fps = std::clamp(static_cast<int>(std::lround(settings_.speed)), video::VideoWriter::kMinFps,
+                             video::VideoWriter::kMaxGifFps);  // a video plays at the speed it was watched
+  if (recorder_.start(dir, fps)) settings_.recordDir = recorder_.folder();
 }
 
-void App::stopRecording() {
-  if (!recording_) return;
-  recording_ = false;
-  if (recordingVideo_) {
-    try {
-      if (recordVideo_) recordVideo_->finish();
-      recordVideo_.reset();
-    } catch (const std::exception& e) {
-      recordVideo_.reset();
-      reportError("recording failed: " + std::string(e.what()) + " (" + recordDir_ + " not written)");
-      return;
-    }
-  }
-  inform("recorded " + std::to_string(recordFrame_) + " frames into " + recordDir_);
-}
+void App::stopRecording() { recorder_.stop(); }
 
 std::string App::screenshot(const std::string& pathIn) {
   std::string path = pathIn;

@@ -8,14 +8,15 @@
 #include <chrono>
 #include <deque>
 #include <functional>
-#include <future>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "autosave.h"
 #include "document.h"
 #include "file_dialog.h"
+#include "recorder.h"
 #include "replan/generators.h"
 #include "replan/lesson.h"
 #include "replan/render/draw.h"
@@ -24,7 +25,6 @@
 #include "run_controller.h"
 #include "settings.h"
 #include "shortcuts.h"
-#include "video_writer.h"
 
 namespace replan::ui {
 
@@ -155,7 +155,7 @@ class App {
   bool saveFile(const std::string& path);
   void startRecording(const std::string& dir);
   void stopRecording();
-  bool recording() const { return recording_; }
+  bool recording() const { return recorder_.active(); }
   // Writes the panes as one PNG; returns its path ("" on failure).
   std::string screenshot(const std::string& path = "");
   void setPresentation(bool on);
@@ -180,14 +180,14 @@ class App {
   int selectedPane() const { return selected_; }
   const std::string& message() const { return message_; }
   bool summaryVisible() const { return showSummary_; }
-  int framesRecorded() const { return recordFrame_; }
+  int framesRecorded() const { return recorder_.frames(); }
   // Time the last frame() spent stepping the runs.
   double lastStepMillis() const { return lastStepMillis_; }
   bool autosaveOffered() const { return offerAutosave_; }
   // Waits for a background autosave still running and takes its outcome.
-  void settleAutosave();
+  void settleAutosave() { autosave_.settle(); }
   // UI-thread time of the last background autosave's start (the grid copy).
-  double lastAutosaveUiMillis() const { return lastAutosaveUiMillis_; }
+  double lastAutosaveUiMillis() const { return autosave_.lastUiMillis(); }
   // The answer to "restore the unsaved map of the last session?".
   void answerAutosave(bool restore);
   // The prompts that guard the user's files, and their answers (the buttons call these).
@@ -251,6 +251,7 @@ class App {
   void writePanesPng(const std::string& path);  // throws on failure
   std::vector<uint8_t> capturePanes(int& width, int& height);  // RGBA of what writePanesPng writes
   void markEdited();
+  Notes notes();  // the status line, Messages and stderr, for the parts
   // A status note when the undo history dropped its oldest edits (its byte or count cap).
   void noteDroppedHistory();
 
@@ -260,19 +261,10 @@ class App {
   void continuePending();
   void dropPending(const std::string& why);
   bool finishQuit(bool discard);
-  void writeAutosave();  // throws on failure
-  bool autosaveNow();    // false + reportError on failure
-  void autosaveSucceeded();
-  void autosaveFailed(const std::string& why);
-  void startBackgroundAutosave();
-  void pollAutosave();  // takes a finished background autosave's outcome
-  void removeAutosave();
   void restoreAutosave();
-  void setAsideUnreadableAutosave();
   bool writeSettingsFile();
   void drawFilePrompts();
   std::string settingsPath() const;
-  std::string autosavePath() const;
 
   // app_terrain.cpp
   void drawTerrainWindow();
@@ -327,6 +319,7 @@ class App {
 
   AppOptions options_;
   std::string configDir_;
+  Autosave autosave_;
   Settings settings_;
   Document doc_;
   std::vector<std::unique_ptr<Pane>> panes_;
@@ -379,22 +372,12 @@ class App {
   bool quitRequested_ = false;
   bool persisted_ = false;                // quitting wrote settings and autosave (or discarded it)
   bool settingsFailureShown_ = false;     // a second Quit goes ahead without the settings
-  bool autosaveUnreadable_ = false;       // its restore failed: the files stay, never overwritten
-  std::string lastAutosaveError_;
-  std::future<std::string> autosaveJob_;  // the background autosave: its error, empty on success
-  std::shared_ptr<struct AutosaveData> autosaveData_;  // what it writes (reused: no new pages per autosave)
-  uint64_t autosaveJobSerial_ = 0;
-  double lastAutosaveUiMillis_ = 0;
   bool styleApplied_ = false;
   bool appliedPresentation_ = false;
   std::string appliedTheme_;
   std::string themeBeforePresentation_;  // restored when presentation mode ends
 
-  bool recording_ = false;
-  std::string recordDir_;  // the folder of PNG frames, or the video file
-  int recordFrame_ = 0;
-  bool recordingVideo_ = false;                  // into a .mp4, .webm or .gif file
-  std::unique_ptr<video::VideoWriter> recordVideo_;  // made at the first frame (its size)
+  Recorder recorder_;
   bool screenshotRequested_ = false;
   std::vector<std::unique_ptr<render::GridRenderer>> captureRenderers_;
 
@@ -405,8 +388,6 @@ class App {
   std::string message_;
   std::deque<AppMessage> messages_;
   uint64_t editSerial_ = 0;
-  uint64_t autosavedSerial_ = 0;
-  std::chrono::steady_clock::time_point lastAutosave_ = std::chrono::steady_clock::now();
   bool shutDown_ = false;
 };
 

@@ -120,7 +120,7 @@ void App::runCommand(Command c) {
     case Command::Cancel:  // what is open closes first; only then does Esc stop a recording
       if (showHelp_) showHelp_ = false;
       else if (showSummary_) showSummary_ = false;
-      else if (recording_) stopRecording();
+      else if (recorder_.active()) stopRecording();
       break;
   }
 }

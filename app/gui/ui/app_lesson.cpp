@@ -49,7 +49,7 @@ bool App::openLesson(const std::string& path) {
   doc_ = std::move(d);
   view_ = {};
   ++editSerial_;
-  autosavedSerial_ = editSerial_;
+  autosave_.markSaved(editSerial_);
   panes_.clear();
   for (const LessonPane& p : lesson->panes) {
     panes_.push_back(std::make_unique<Pane>());

@@ -115,9 +115,9 @@ void App::drawMenuBar() {
     item("Save as...", Command::SaveAs);
     if (ImGui::MenuItem("Terrain costs...", nullptr, showTerrain_)) showTerrain_ = !showTerrain_;
     ImGui::Separator();
-    if (ImGui::MenuItem(recording_ ? "Stop recording" : "Record...",
-                        recording_ ? shortcutText(Command::Cancel) : nullptr)) {
-      if (recording_) stopRecording();
+    if (ImGui::MenuItem(recorder_.active() ? "Stop recording" : "Record...",
+                        recorder_.active() ? shortcutText(Command::Cancel) : nullptr)) {
+      if (recorder_.active()) stopRecording();
       else {
         fileAction_ = FileAction::RecordDir;
         fileDialog_.open(FileDialog::Mode::Folder, kRecordDialogTitle, settings_.recordDir);
@@ -314,8 +314,8 @@ void App::drawRunSection() {
   ImGui::SameLine();
   if (ImGui::Button("Reset", ImVec2(bw, 0))) resetRun();
   ImGui::SameLine();
-  if (ImGui::Button(recording_ ? "Stop rec" : "Record", ImVec2(bw, 0))) {
-    if (recording_) stopRecording();
+  if (ImGui::Button(recorder_.active() ? "Stop rec" : "Record", ImVec2(bw, 0))) {
+    if (recorder_.active()) stopRecording();
     else {
       fileAction_ = FileAction::RecordDir;
       fileDialog_.open(FileDialog::Mode::Folder, kRecordDialogTitle, settings_.recordDir);

@@ -39,14 +39,8 @@ void App::frame() {
   // Smoothed, so one slow frame (a file dialog) does not stall the run.
   uiMillis_ += 0.2 * (std::max(0.0, frameMillis - lastStepMillis_) - uiMillis_);
 
-  pollAutosave();
-  if (options_.persist && doc_.dirty && editSerial_ != autosavedSerial_ && !quitRequested_ &&
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - lastAutosave_).count() >=
-          options_.autosaveSeconds) {
-    lastAutosave_ = std::chrono::steady_clock::now();
-    // A failure is shown (once per cause); the edits stay, and quitting will not drop them.
-    startBackgroundAutosave();
-  }
+  if (options_.persist && !quitRequested_) autosave_.tick(doc_, editSerial_, options_.autosaveSeconds);
+  else autosave_.poll();
 }
 
 void App::drawGridWindow(const render::Rect& area) {
@@ -129,7 +123,7 @@ void App::drawGridWindow(const render::Rect& area) {
   std::string status = doc_.displayName() + (doc_.dirty ? "*" : "") + "  " + std::to_string(doc_.grid.width()) + "x" +
                        std::to_string(doc_.grid.height()) + "  " +
                        (doc_.grid.connectivity() == Connectivity::Four ? "4-conn" : "8-conn");
-  if (recording_) status += "  [REC " + std::to_string(recordFrame_) + "]";
+  if (recorder_.active()) status += "  [REC " + std::to_string(recorder_.frames()) + "]";
   if (playing()) {  // how the machine keeps up: frame rate and where a frame's time goes
     char perf[96];
     std::snprintf(perf, sizeof perf, "  %.0f fps (steps %.1f ms, UI %.1f ms)", ImGui::GetIO().Framerate,
