@@ -32,6 +32,15 @@ App::App(AppOptions options)
     : options_(std::move(options)),
       configDir_(options_.configDir.empty() ? defaultConfigDir() : options_.configDir),
       autosave_(configDir_, notes()),
+      editor_(doc_,
+              {[this](Point p) {
+                 return std::any_of(panes_.begin(), panes_.end(),
+                                    [&](const auto& pane) { return pane->run.wouldRefuse(p); });
+               },
+               [this](Point p, uint8_t cost) {
+                 for (auto& pane : panes_) pane->run.setTrueCost(p, cost);
+               }},
+              notes()),
       recorder_(notes(), [this](int& w, int& h) { return capturePanes(w, h); }) {
   std::string settingsProblem;
   if (options_.persist) settings_ = loadSettings(settingsPath(), &settingsProblem);
@@ -208,55 +217,6 @@ double App::stepBudgetMillis() const {
 
 // --- editing ----------------------------------------------------------------
 
-void App::markEdited() {
-  doc_.dirty = true;
-  doc_.touch();
-  ++editSerial_;
-}
-
-void App::noteDroppedHistory() {
-  if (const size_t n = doc_.history.takeDropped())
-    inform("undo history: dropped the " + std::to_string(n) + " oldest edit" + (n == 1 ? "" : "s") + " to stay within " +
-           std::to_string(EditHistory::kDefaultMaxBytes >> 20) + " MB");
-}
-
-bool App::canBlock(Point p) const {
-  if (p == doc_.start || p == doc_.goal) return false;
-  return std::none_of(panes_.begin(), panes_.end(), [&](const auto& pane) { return pane->run.wouldRefuse(p); });
-}
-
-void App::setCell(Point p, uint8_t cost) {
-  if (!doc_.grid.inBounds(p) || doc_.grid.cost(p) == cost) return;
-  if (cost == 0 && !canBlock(p)) return;
-  const Cell c = doc_.grid.index(p);
-  doc_.history.recordCost(c, doc_.grid.cost(c), cost);
-  doc_.grid.setCost(c, cost);
-  for (auto& pane : panes_) pane->run.setTrueCost(p, cost);
-  markEdited();
-}
-
-void App::paintBrush(Point center, uint8_t cost) {
-  const int b = std::max(1, settings_.brush);
-  const int x0 = center.x - (b - 1) / 2, y0 = center.y - (b - 1) / 2;
-  for (int y = y0; y < y0 + b; ++y)
-    for (int x = x0; x < x0 + b; ++x) setCell({x, y}, cost);
-}
-
-void App::paintLine(Point from, Point to, uint8_t cost) {
-  // Bresenham, so a fast drag leaves no gaps.
-  int x = from.x, y = from.y;
-  const int dx = std::abs(to.x - x), dy = -std::abs(to.y - y);
-  const int sx = x < to.x ? 1 : -1, sy = y < to.y ? 1 : -1;
-  int err = dx + dy;
-  for (;;) {
-    paintBrush({x, y}, cost);
-    if (x == to.x && y == to.y) break;
-    const int e2 = 2 * err;
-    if (e2 >= dy) { err += dy; x += sx; }
-    if (e2 <= dx) { err += dx; y += sy; }
-  }
-}
-
 void App::endStroke() {
   const bool erase = drag_ == Drag::Erase;
   if (!doc_.history.inStroke()) return;
@@ -352,18 +312,7 @@ void App::applyHistory(const Edit& e, EditSide side) {
     markEdited();
     return;
   }
-  size_t skipped = 0;
-  for (const CellChange& ch : e.cells) {
-    const uint8_t want = after ? ch.costAfter : ch.costBefore;
-    const Point p = doc_.grid.point(ch.cell);
-    if (want == 0 && !canBlock(p)) {
-      ++skipped;
-      continue;
-    }
-    if (doc_.grid.cost(ch.cell) == want) continue;
-    doc_.grid.setCost(ch.cell, want);
-    for (auto& pane : panes_) pane->run.setTrueCost(p, want);
-  }
+  const size_t skipped = editor_.applyCells(e, side);
   bool endpointMoved = false;
   if (const auto& s = after ? e.startAfter : e.startBefore; s && doc_.grid.passable(s->x, s->y)) {
     endpointMoved = endpointMoved || !(doc_.start == *s);

@@ -15,6 +15,7 @@
 
 #include "autosave.h"
 #include "document.h"
+#include "editor.h"
 #include "file_dialog.h"
 #include "recorder.h"
 #include "replan/generators.h"
@@ -227,11 +228,7 @@ class App {
   void tick(float dt);
   void advance(int steps, bool narrate);
   double stepBudgetMillis() const;
-  bool canBlock(Point p) const;
   // Why a cost above 1 cannot be painted now ("" = it can): a run whose planner ignores terrain.
-  void setCell(Point p, uint8_t cost);
-  void paintBrush(Point center, uint8_t cost);
-  void paintLine(Point from, Point to, uint8_t cost);
   void endStroke();
   void moveEndpoint(bool isStart, Point to);
   // Tells the active runs that doc_'s start and/or goal moved (mid-run).
@@ -250,10 +247,9 @@ class App {
   void captureRecordingFrame();
   void writePanesPng(const std::string& path);  // throws on failure
   std::vector<uint8_t> capturePanes(int& width, int& height);  // RGBA of what writePanesPng writes
-  void markEdited();
+  void markEdited() { editor_.markEdited(); }
   Notes notes();  // the status line, Messages and stderr, for the parts
-  // A status note when the undo history dropped its oldest edits (its byte or count cap).
-  void noteDroppedHistory();
+  void noteDroppedHistory() { editor_.noteDroppedHistory(); }
 
   // app_files.cpp
   enum class Pending : uint8_t { None, Quit, Open };  // what waits for the unsaved changes to be dealt with
@@ -322,6 +318,7 @@ class App {
   Autosave autosave_;
   Settings settings_;
   Document doc_;
+  Editor editor_;
   std::vector<std::unique_ptr<Pane>> panes_;
   render::ViewState view_;
   render::Rect panesArea_;  // where the panes were laid out in the last frame
@@ -387,7 +384,6 @@ class App {
 
   std::string message_;
   std::deque<AppMessage> messages_;
-  uint64_t editSerial_ = 0;
   bool shutDown_ = false;
 };
 

@@ -58,8 +58,8 @@ bool App::openFile(const std::string& path) {
     closeLesson("");
     doc_ = std::move(d);
     view_ = {};
-    ++editSerial_;
-    autosave_.markSaved(editSerial_);
+    editor_.replaced();
+    autosave_.markSaved(editor_.serial());
     settings_.addRecent(doc_.path);
     inform("opened " + doc_.path + " (" + std::to_string(doc_.grid.width()) + "x" +
            std::to_string(doc_.grid.height()) + ")");
@@ -75,7 +75,7 @@ bool App::saveFile(const std::string& path) {
     saveDocument(doc_, path);
     settings_.addRecent(path);
     if (options_.persist) autosave_.remove();
-    autosave_.markSaved(editSerial_);
+    autosave_.markSaved(editor_.serial());
     inform("saved " + path + " (start/goal in " + sidecarPath(fs::path(path).filename().string()) +
            (doc_.hasTerrain() ? ", terrain costs in " + fs::path(doc_.costsPath).filename().string() : std::string()) +
            ")");
@@ -207,7 +207,7 @@ void App::quitToAutosave() {
 bool App::finishQuit(bool discard) {
   if (options_.persist) {
     if (doc_.dirty && !discard) {
-      if (!autosave_.writeNow(doc_, editSerial_)) {
+      if (!autosave_.writeNow(doc_, editor_.serial())) {
         reportError("not quitting: the unsaved changes could not be autosaved (" + autosave_.lastError() +
                     "); use File > Save as (e.g. on another disk), or quit and choose Discard");
         return false;
@@ -234,7 +234,7 @@ void App::shutdown() {
   if (options_.persist && !persisted_) {
     // Nobody can be asked any more (the host ended without requestQuit, or a
     // test): unsaved changes go to the autosave; failures reach stderr.
-    if (doc_.dirty) autosave_.writeNow(doc_, editSerial_);
+    if (doc_.dirty) autosave_.writeNow(doc_, editor_.serial());
     else if (!offerAutosave_) autosave_.remove();
     writeSettingsFile();
   }
@@ -268,8 +268,8 @@ void App::restoreAutosave() {
   resetRun();
   doc_ = std::move(*d);
   view_ = {};
-  ++editSerial_;
-  autosave_.markSaved(editSerial_);  // what is on disk
+  editor_.replaced();
+  autosave_.markSaved(editor_.serial());  // what is on disk
   inform("restored the unsaved map of the last session" + (original.empty() ? "" : " (" + original + ")"));
 }
 

@@ -48,8 +48,8 @@ bool App::openLesson(const std::string& path) {
   d.goal = lesson->goal;  // untitled: Save asks for a map name, never writes over the lesson
   doc_ = std::move(d);
   view_ = {};
-  ++editSerial_;
-  autosave_.markSaved(editSerial_);
+  editor_.replaced();
+  autosave_.markSaved(editor_.serial());
   panes_.clear();
   for (const LessonPane& p : lesson->panes) {
     panes_.push_back(std::make_unique<Pane>());

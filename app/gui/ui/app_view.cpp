@@ -39,7 +39,7 @@ void App::frame() {
   // Smoothed, so one slow frame (a file dialog) does not stall the run.
   uiMillis_ += 0.2 * (std::max(0.0, frameMillis - lastStepMillis_) - uiMillis_);
 
-  if (options_.persist && !quitRequested_) autosave_.tick(doc_, editSerial_, options_.autosaveSeconds);
+  if (options_.persist && !quitRequested_) autosave_.tick(doc_, editor_.serial(), options_.autosaveSeconds);
   else autosave_.poll();
 }
 
@@ -168,7 +168,7 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
                       : tool_ == Tool::Terrain && terrain > 0 ? static_cast<uint8_t>(terrain)
                                                                  : 0;
         doc_.history.begin(drag_ == Drag::Erase ? "erase" : strokeCost_ > 1 ? "paint terrain" : "paint");
-        paintBrush(*cell, strokeCost_);
+        editor_.paintBrush(*cell, strokeCost_, settings_.brush);
         lastCell_ = *cell;
       }
       if (dragPane_ == i && (drag_ == Drag::MoveStart || drag_ == Drag::MoveGoal)) dragTarget_ = cell;
@@ -188,7 +188,7 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
     case Drag::Paint:
     case Drag::Erase:
       if (cell && !(*cell == lastCell_)) {
-        paintLine(lastCell_, *cell, strokeCost_);
+        editor_.paintLine(lastCell_, *cell, strokeCost_, settings_.brush);
         lastCell_ = *cell;
       }
       if (!ImGui::IsMouseDown(dragButton_)) {
