@@ -100,7 +100,7 @@ void App::startRuns() {
   }
   summaryShownForRun_ = false;
   showSummary_ = false;
-  stepCredit_ = 0.0;
+  pacer_.dropOwed();
   if (recorder_.active()) captureRecordingFrame();
 }
 
@@ -171,9 +171,7 @@ void App::tick(float dt) {
   if (runToEnd_) {
     steps = 1 << 30;
   } else {
-    stepCredit_ += static_cast<double>(settings_.speed) * std::max(0.0f, dt);
-    steps = static_cast<int>(std::min(stepCredit_, 1e9));
-    stepCredit_ -= steps;
+    steps = pacer_.stepsOwed(static_cast<double>(settings_.speed), dt);
   }
   if (steps > 0) advance(steps, steps <= kNarrateMaxSteps);
   if (allDone()) {
@@ -184,7 +182,7 @@ void App::tick(float dt) {
 
 void App::advance(int steps, bool narrate) {
   const auto t0 = std::chrono::steady_clock::now();
-  const double budget = stepBudgetMillis();
+  const double budget = pacer_.budgetMillis();
   const Granularity g = runToEnd_ ? Granularity::Move : granularity_;
   for (auto& p : panes_) p->run.setNarrate(narrate);
   for (int i = 0; i < steps; ++i) {
@@ -201,18 +199,12 @@ void App::advance(int steps, bool narrate) {
     if (allDone()) break;
     if ((i & 7) == 7 &&
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() > budget) {
-      stepCredit_ = 0.0;  // drop what did not fit; the slider asks for more than the machine gives
+      pacer_.dropOwed();  // drop what did not fit; the slider asks for more than the machine gives
       break;
     }
   }
-  lastStepMillis_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  pacer_.stepped(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   if (recorder_.active()) captureRecordingFrame();
-}
-
-double App::stepBudgetMillis() const {
-  // A 60 Hz frame minus what the rest of the UI took lately, minus a few
-  // milliseconds for the host to render and swap; never starve the run.
-  return std::clamp(kFrameMillis - kHostMillis - uiMillis_, kMinStepMillis, kMaxStepMillis);
 }
 
 // --- editing ----------------------------------------------------------------

@@ -26,6 +26,7 @@
 #include "run_controller.h"
 #include "settings.h"
 #include "shortcuts.h"
+#include "step_pacer.h"
 
 namespace replan::ui {
 
@@ -58,9 +59,6 @@ std::vector<const PlannerInfo*> plannersInMenuOrder();
 
 class App {
  public:
-  // Per-frame time for stepping a playing run: what is left of a 60 Hz frame.
-  static constexpr double kFrameMillis = 1000.0 / 60.0, kHostMillis = 3.0;
-  static constexpr double kMinStepMillis = 2.0, kMaxStepMillis = 12.0;
   // The speed slider's range (steps per second).
   static constexpr float kMinSpeed = 1.0f, kMaxSpeed = 1e6f;
   // Presentation mode: how much larger cell numbers, markers and lines get (render::DrawStyle::scale).
@@ -183,7 +181,7 @@ class App {
   bool summaryVisible() const { return showSummary_; }
   int framesRecorded() const { return recorder_.frames(); }
   // Time the last frame() spent stepping the runs.
-  double lastStepMillis() const { return lastStepMillis_; }
+  double lastStepMillis() const { return pacer_.stepMillis(); }
   bool autosaveOffered() const { return offerAutosave_; }
   // Waits for a background autosave still running and takes its outcome.
   void settleAutosave() { autosave_.settle(); }
@@ -227,7 +225,6 @@ class App {
   bool allDone() const;
   void tick(float dt);
   void advance(int steps, bool narrate);
-  double stepBudgetMillis() const;
   // Why a cost above 1 cannot be painted now ("" = it can): a run whose planner ignores terrain.
   void endStroke();
   void moveEndpoint(bool isStart, Point to);
@@ -327,9 +324,7 @@ class App {
 
   bool playing_ = false;
   bool runToEnd_ = false;
-  double stepCredit_ = 0.0;
-  double lastStepMillis_ = 0.0;
-  double uiMillis_ = 0.0;  // smoothed non-stepping part of frame()
+  StepPacer pacer_;
   Granularity granularity_ = Granularity::Expansion;
   Tool tool_ = Tool::Wall;
   char terrainLetter_ = 'g';

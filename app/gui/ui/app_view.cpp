@@ -20,7 +20,7 @@ void App::frame() {
   ImGuiIO& io = ImGui::GetIO();
   applyStyle();
   handleShortcuts();
-  lastStepMillis_ = 0.0;
+  pacer_.frameStarted();
   tick(io.DeltaTime);
 
   drawMenuBar();
@@ -36,8 +36,7 @@ void App::frame() {
   drawHelp();
   drawSummary();
   const double frameMillis = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  // Smoothed, so one slow frame (a file dialog) does not stall the run.
-  uiMillis_ += 0.2 * (std::max(0.0, frameMillis - lastStepMillis_) - uiMillis_);
+  pacer_.frameEnded(frameMillis);
 
   if (options_.persist && !quitRequested_) autosave_.tick(doc_, editor_.serial(), options_.autosaveSeconds);
   else autosave_.poll();
@@ -127,7 +126,7 @@ void App::drawGridWindow(const render::Rect& area) {
   if (playing()) {  // how the machine keeps up: frame rate and where a frame's time goes
     char perf[96];
     std::snprintf(perf, sizeof perf, "  %.0f fps (steps %.1f ms, UI %.1f ms)", ImGui::GetIO().Framerate,
-                  lastStepMillis_, uiMillis_);
+                  pacer_.stepMillis(), pacer_.uiMillis());
     status += perf;
   }
   if (!message_.empty()) status += "  |  " + message_;
