@@ -28,8 +28,20 @@ constexpr size_t kMaxMessages = 500;
 std::string pointText(Point p) { return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; }
 }  // namespace
 
-App::App(AppOptions options) : options_(std::move(options)) {
-  configDir_ = options_.configDir.empty() ? defaultConfigDir() : options_.configDir;
+App::App(AppOptions options)
+    : options_(std::move(options)),
+      configDir_(options_.configDir.empty() ? defaultConfigDir() : options_.configDir),
+      autosave_(configDir_, notes()),
+      editor_(doc_,
+              {[this](Point p) {
+                 return std::any_of(panes_.begin(), panes_.end(),
+                                    [&](const auto& pane) { return pane->run.wouldRefuse(p); });
+               },
+               [this](Point p, uint8_t cost) {
+                 for (auto& pane : panes_) pane->run.setTrueCost(p, cost);
+               }},
+              notes()),
+      recorder_(notes(), [this](int& w, int& h) { return capturePanes(w, h); }) {
   std::string settingsProblem;
   if (options_.persist) settings_ = loadSettings(settingsPath(), &settingsProblem);
   RunConfig cfg;
@@ -51,14 +63,8 @@ App::App(AppOptions options) : options_(std::move(options)) {
     openFile(options_.files.front());
     if (options_.files.size() > 1) setMessage(message_ + " (only the first file is opened)");
   }
-  if (options_.persist) {
-    // Temporary files of saves that were killed (a crash, a power cut) are never needed again.
-    const auto stale = removeStaleTempFiles(configDir_);
-    if (!stale.empty())
-      inform("removed " + std::to_string(stale.size()) + " leftover temporary file(s) of killed saves from " +
-             configDir_);
-  }
-  if (std::error_code ec; options_.persist && fs::exists(autosavePath(), ec)) {
+  if (options_.persist) autosave_.removeLeftovers();  // of saves that were killed: never needed again
+  if (options_.persist && autosave_.exists()) {
     offerAutosave_ = true;
     openAutosavePopup_ = true;
   }
@@ -66,6 +72,11 @@ App::App(AppOptions options) : options_(std::move(options)) {
 }
 
 App::~App() { shutdown(); }
+
+Notes App::notes() {
+  return {[this](std::string m) { setMessage(std::move(m)); }, [this](std::string m) { inform(std::move(m)); },
+          [this](std::string m) { reportError(std::move(m)); }};
+}
 
 std::string App::windowTitle() const { return "replan - " + doc_.displayName() + (doc_.dirty ? "*" : ""); }
 
@@ -89,8 +100,8 @@ void App::startRuns() {
   }
   summaryShownForRun_ = false;
   showSummary_ = false;
-  stepCredit_ = 0.0;
-  if (recording_) captureRecordingFrame();
+  pacer_.dropOwed();
+  if (recorder_.active()) captureRecordingFrame();
 }
 
 void App::play() {
@@ -129,7 +140,7 @@ void App::stepOnce(Granularity g) {
     const uint64_t before = moves();
     do stepLesson();
     while (g == Granularity::Move && !player_->paused() && !player_->finished() && moves() == before);
-    if (recording_) captureRecordingFrame();
+    if (recorder_.active()) captureRecordingFrame();
     return;
   }
   for (auto& p : panes_) p->run.beginTick();
@@ -137,7 +148,7 @@ void App::stepOnce(Granularity g) {
     p->run.setNarrate(true);
     p->run.step(g);
   }
-  if (recording_) captureRecordingFrame();
+  if (recorder_.active()) captureRecordingFrame();
 }
 
 void App::runToEnd() {
@@ -160,9 +171,7 @@ void App::tick(float dt) {
   if (runToEnd_) {
     steps = 1 << 30;
   } else {
-    stepCredit_ += static_cast<double>(settings_.speed) * std::max(0.0f, dt);
-    steps = static_cast<int>(std::min(stepCredit_, 1e9));
-    stepCredit_ -= steps;
+    steps = pacer_.stepsOwed(static_cast<double>(settings_.speed), dt);
   }
   if (steps > 0) advance(steps, steps <= kNarrateMaxSteps);
   if (allDone()) {
@@ -173,7 +182,7 @@ void App::tick(float dt) {
 
 void App::advance(int steps, bool narrate) {
   const auto t0 = std::chrono::steady_clock::now();
-  const double budget = stepBudgetMillis();
+  const double budget = pacer_.budgetMillis();
   const Granularity g = runToEnd_ ? Granularity::Move : granularity_;
   for (auto& p : panes_) p->run.setNarrate(narrate);
   for (int i = 0; i < steps; ++i) {
@@ -190,70 +199,15 @@ void App::advance(int steps, bool narrate) {
     if (allDone()) break;
     if ((i & 7) == 7 &&
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() > budget) {
-      stepCredit_ = 0.0;  // drop what did not fit; the slider asks for more than the machine gives
+      pacer_.dropOwed();  // drop what did not fit; the slider asks for more than the machine gives
       break;
     }
   }
-  lastStepMillis_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (recording_) captureRecordingFrame();
-}
-
-double App::stepBudgetMillis() const {
-  // A 60 Hz frame minus what the rest of the UI took lately, minus a few
-  // milliseconds for the host to render and swap; never starve the run.
-  return std::clamp(kFrameMillis - kHostMillis - uiMillis_, kMinStepMillis, kMaxStepMillis);
+  pacer_.stepped(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  if (recorder_.active()) captureRecordingFrame();
 }
 
 // --- editing ----------------------------------------------------------------
-
-void App::markEdited() {
-  doc_.dirty = true;
-  doc_.touch();
-  ++editSerial_;
-}
-
-void App::noteDroppedHistory() {
-  if (const size_t n = doc_.history.takeDropped())
-    inform("undo history: dropped the " + std::to_string(n) + " oldest edit" + (n == 1 ? "" : "s") + " to stay within " +
-           std::to_string(EditHistory::kDefaultMaxBytes >> 20) + " MB");
-}
-
-bool App::canBlock(Point p) const {
-  if (p == doc_.start || p == doc_.goal) return false;
-  return std::none_of(panes_.begin(), panes_.end(), [&](const auto& pane) { return pane->run.wouldRefuse(p); });
-}
-
-void App::setCell(Point p, uint8_t cost) {
-  if (!doc_.grid.inBounds(p) || doc_.grid.cost(p) == cost) return;
-  if (cost == 0 && !canBlock(p)) return;
-  const Cell c = doc_.grid.index(p);
-  doc_.history.recordCost(c, doc_.grid.cost(c), cost);
-  doc_.grid.setCost(c, cost);
-  for (auto& pane : panes_) pane->run.setTrueCost(p, cost);
-  markEdited();
-}
-
-void App::paintBrush(Point center, uint8_t cost) {
-  const int b = std::max(1, settings_.brush);
-  const int x0 = center.x - (b - 1) / 2, y0 = center.y - (b - 1) / 2;
-  for (int y = y0; y < y0 + b; ++y)
-    for (int x = x0; x < x0 + b; ++x) setCell({x, y}, cost);
-}
-
-void App::paintLine(Point from, Point to, uint8_t cost) {
-  // Bresenham, so a fast drag leaves no gaps.
-  int x = from.x, y = from.y;
-  const int dx = std::abs(to.x - x), dy = -std::abs(to.y - y);
-  const int sx = x < to.x ? 1 : -1, sy = y < to.y ? 1 : -1;
-  int err = dx + dy;
-  for (;;) {
-    paintBrush({x, y}, cost);
-    if (x == to.x && y == to.y) break;
-    const int e2 = 2 * err;
-    if (e2 >= dy) { err += dy; x += sx; }
-    if (e2 <= dx) { err += dx; y += sy; }
-  }
-}
 
 void App::endStroke() {
   const bool erase = drag_ == Drag::Erase;
@@ -350,18 +304,7 @@ void App::applyHistory(const Edit& e, EditSide side) {
     markEdited();
     return;
   }
-  size_t skipped = 0;
-  for (const CellChange& ch : e.cells) {
-    const uint8_t want = after ? ch.costAfter : ch.costBefore;
-    const Point p = doc_.grid.point(ch.cell);
-    if (want == 0 && !canBlock(p)) {
-      ++skipped;
-      continue;
-    }
-    if (doc_.grid.cost(ch.cell) == want) continue;
-    doc_.grid.setCost(ch.cell, want);
-    for (auto& pane : panes_) pane->run.setTrueCost(p, want);
-  }
+  const size_t skipped = editor_.applyCells(e, side);
   bool endpointMoved = false;
   if (const auto& s = after ? e.startAfter : e.startBefore; s && doc_.grid.passable(s->x, s->y)) {
     endpointMoved = endpointMoved || !(doc_.start == *s);
@@ -623,78 +566,16 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
 }
 
 void App::captureRecordingFrame() {
-  if (!recording_ || panes_.empty()) return;
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%05d.png", recordFrame_);
-  try {
-    if (recordingVideo_) {
-      int w = 0, h = 0;
-      const std::vector<uint8_t> rgba = capturePanes(w, h);
-      if (!recordVideo_) {  // the first frame's size is the video's; later frames are scaled to it
-        video::VideoOptions options;
-        options.fps = std::clamp(static_cast<int>(std::lround(settings_.speed)), video::VideoWriter::kMinFps,
-                                 video::VideoWriter::kMaxGifFps);  // plays at the speed it was watched
-        recordVideo_ = std::make_unique<video::VideoWriter>(recordDir_, w, h, options);
-      }
-      recordVideo_->addFrame(rgba.data(), w, h);
-    } else {
-      writePanesPng((fs::path(recordDir_) / name).string());
-    }
-    ++recordFrame_;
-  } catch (const std::exception& e) {
-    recording_ = false;
-    recordVideo_.reset();  // removes its unfinished file
-    reportError("recording stopped after " + std::to_string(recordFrame_) + " frames: " + e.what());
-  }
+  if (!panes_.empty()) recorder_.captureFrame();
 }
 
 void App::startRecording(const std::string& dir) {
-  std::error_code ec;
-  if (video::formatForPath(dir) && !fs::is_directory(dir, ec)) {
-    const fs::path parent = fs::absolute(dir, ec).parent_path();
-    if (!fs::is_directory(parent, ec)) {
-      reportError("cannot record into " + dir + ": " + parent.string() + " is not a folder");
-      return;
-    }
-    recordDir_ = dir;
-    settings_.recordDir = parent.string();
-    recording_ = true;
-    recordingVideo_ = true;
-    recordVideo_.reset();
-    recordFrame_ = 0;
-    setMessage("recording into " + dir + " (one frame per step; written when the recording stops)");
-    captureRecordingFrame();
-    return;
-  }
-  recordingVideo_ = false;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir)) {
-    reportError("cannot record into " + dir + (ec ? ": " + ec.message() : ": not a folder"));
-    return;
-  }
-  recordDir_ = dir;
-  settings_.recordDir = dir;
-  recording_ = true;
-  recordFrame_ = 0;
-  setMessage("recording frames into " + dir + " (one per step)");
-  captureRecordingFrame();  // a folder that cannot be written stops the recording here, with the reason
+  const int fps = std::clamp(static_cast<int>(std::lround(settings_.speed)), video::VideoWriter::kMinFps,
+                             video::VideoWriter::kMaxGifFps);  // a video plays at the speed it was watched
+  if (recorder_.start(dir, fps)) settings_.recordDir = recorder_.folder();
 }
 
-void App::stopRecording() {
-  if (!recording_) return;
-  recording_ = false;
-  if (recordingVideo_) {
-    try {
-      if (recordVideo_) recordVideo_->finish();
-      recordVideo_.reset();
-    } catch (const std::exception& e) {
-      recordVideo_.reset();
-      reportError("recording failed: " + std::string(e.what()) + " (" + recordDir_ + " not written)");
-      return;
-    }
-  }
-  inform("recorded " + std::to_string(recordFrame_) + " frames into " + recordDir_);
-}
+void App::stopRecording() { recorder_.stop(); }
 
 std::string App::screenshot(const std::string& pathIn) {
   std::string path = pathIn;

@@ -20,7 +20,7 @@ void App::frame() {
   ImGuiIO& io = ImGui::GetIO();
   applyStyle();
   handleShortcuts();
-  lastStepMillis_ = 0.0;
+  pacer_.frameStarted();
   tick(io.DeltaTime);
 
   drawMenuBar();
@@ -36,17 +36,10 @@ void App::frame() {
   drawHelp();
   drawSummary();
   const double frameMillis = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  // Smoothed, so one slow frame (a file dialog) does not stall the run.
-  uiMillis_ += 0.2 * (std::max(0.0, frameMillis - lastStepMillis_) - uiMillis_);
+  pacer_.frameEnded(frameMillis);
 
-  pollAutosave();
-  if (options_.persist && doc_.dirty && editSerial_ != autosavedSerial_ && !quitRequested_ &&
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - lastAutosave_).count() >=
-          options_.autosaveSeconds) {
-    lastAutosave_ = std::chrono::steady_clock::now();
-    // A failure is shown (once per cause); the edits stay, and quitting will not drop them.
-    startBackgroundAutosave();
-  }
+  if (options_.persist && !quitRequested_) autosave_.tick(doc_, editor_.serial(), options_.autosaveSeconds);
+  else autosave_.poll();
 }
 
 void App::drawGridWindow(const render::Rect& area) {
@@ -129,11 +122,11 @@ void App::drawGridWindow(const render::Rect& area) {
   std::string status = doc_.displayName() + (doc_.dirty ? "*" : "") + "  " + std::to_string(doc_.grid.width()) + "x" +
                        std::to_string(doc_.grid.height()) + "  " +
                        (doc_.grid.connectivity() == Connectivity::Four ? "4-conn" : "8-conn");
-  if (recording_) status += "  [REC " + std::to_string(recordFrame_) + "]";
+  if (recorder_.active()) status += "  [REC " + std::to_string(recorder_.frames()) + "]";
   if (playing()) {  // how the machine keeps up: frame rate and where a frame's time goes
     char perf[96];
     std::snprintf(perf, sizeof perf, "  %.0f fps (steps %.1f ms, UI %.1f ms)", ImGui::GetIO().Framerate,
-                  lastStepMillis_, uiMillis_);
+                  pacer_.stepMillis(), pacer_.uiMillis());
     status += perf;
   }
   if (!message_.empty()) status += "  |  " + message_;
@@ -174,7 +167,7 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
                       : tool_ == Tool::Terrain && terrain > 0 ? static_cast<uint8_t>(terrain)
                                                                  : 0;
         doc_.history.begin(drag_ == Drag::Erase ? "erase" : strokeCost_ > 1 ? "paint terrain" : "paint");
-        paintBrush(*cell, strokeCost_);
+        editor_.paintBrush(*cell, strokeCost_, settings_.brush);
         lastCell_ = *cell;
       }
       if (dragPane_ == i && (drag_ == Drag::MoveStart || drag_ == Drag::MoveGoal)) dragTarget_ = cell;
@@ -194,7 +187,7 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
     case Drag::Paint:
     case Drag::Erase:
       if (cell && !(*cell == lastCell_)) {
-        paintLine(lastCell_, *cell, strokeCost_);
+        editor_.paintLine(lastCell_, *cell, strokeCost_, settings_.brush);
         lastCell_ = *cell;
       }
       if (!ImGui::IsMouseDown(dragButton_)) {
