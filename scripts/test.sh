@@ -51,9 +51,12 @@ for log in "$logs/release.log" "$logs/sanitize.log"; do
   passed=$((passed + t - f))
   failed=$((failed + f))
 done
-fuzz_clean=$(grep -c "exit status 0$" "$logs/fuzz.log" || true)
+# One "NAME: ... exit status S" line per fuzz target (scripts/fuzz-smoke.sh); none is a failure.
+fuzz_ran=$(grep -cE "^fuzz_[a-z_]+: .*exit status [0-9]+$" "$logs/fuzz.log" || true)
+fuzz_clean=$(grep -cE "^fuzz_[a-z_]+: .*exit status 0$" "$logs/fuzz.log" || true)
+[ "$fuzz_ran" -gt 0 ] || fuzz_ran=1
 passed=$((passed + fuzz_clean))
-failed=$((failed + 3 - fuzz_clean))
+failed=$((failed + fuzz_ran - fuzz_clean))
 
 if [ ${#failed_steps[@]} -ne 0 ]; then
   echo "failed steps: ${failed_steps[*]}" >&2
