@@ -15,6 +15,7 @@
 #include "app.h"
 #include "keys.h"
 #include "offscreen.h"
+#include "replan/generators.h"
 
 namespace gui_test {
 
@@ -130,5 +131,20 @@ class Harness {
   std::vector<int> down_;
   std::vector<uint8_t> pixels_;
 };
+
+// An empty w x h grid with start and goal where the test wants them, its undo history empty.
+inline void emptyGrid(Harness& h, int w, int hh, replan::Point start, replan::Point goal,
+                      replan::Connectivity c = replan::Connectivity::Eight) {
+  replan::GeneratorParams p;
+  p.kind = replan::GeneratorKind::Empty;
+  p.width = w;
+  p.height = hh;
+  p.connectivity = c;
+  h.app().newGrid(p);
+  h.app().document().start = start;
+  h.app().document().goal = goal;
+  h.app().document().history.clear();
+  h.frames(2);
+}
 
 }  // namespace gui_test

@@ -13,22 +13,10 @@
 
 using namespace replan;
 using gui_test::Harness;
+using gui_test::emptyGrid;
 namespace key = replan::ui::key;
 
 namespace {
-
-void emptyGrid(Harness& h, int w, int hh, Point start, Point goal) {
-  GeneratorParams p;
-  p.kind = GeneratorKind::Empty;
-  p.width = w;
-  p.height = hh;
-  p.connectivity = Connectivity::Eight;
-  h.app().newGrid(p);
-  h.app().document().start = start;
-  h.app().document().goal = goal;
-  h.app().document().history.clear();
-  h.frames(2);
-}
 
 bool overlap(const render::Rect& a, const render::Rect& b) {
   return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;

@@ -15,6 +15,7 @@
 
 using namespace replan;
 using gui_test::Harness;
+using gui_test::emptyGrid;
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,19 +24,6 @@ fs::path outputDir() {
   const fs::path d = fs::path(REPLAN_TEST_OUTPUT_DIR) / "record_video";
   fs::create_directories(d);
   return d;
-}
-
-void emptyGrid(Harness& h) {
-  GeneratorParams p;
-  p.kind = GeneratorKind::Empty;
-  p.width = 20;
-  p.height = 12;
-  p.connectivity = Connectivity::Eight;
-  h.app().newGrid(p);
-  h.app().document().start = {1, 5};
-  h.app().document().goal = {18, 5};
-  h.app().document().history.clear();
-  h.frames(2);
 }
 
 bool anyError(const ui::App& app, const std::string& part) {
@@ -49,7 +37,7 @@ TEST_CASE("recording into a .gif or .mp4 file writes one decodable video, one fr
   for (const std::string name : {"rec.gif", "rec.mp4"}) {
     INFO(name);
     Harness h;
-    emptyGrid(h);
+    emptyGrid(h, 20, 12, {1, 5}, {18, 5});
     h.app().setSpeed(12);
     const fs::path file = outputDir() / name;
     fs::remove(file);
@@ -76,7 +64,7 @@ TEST_CASE("recording into a .gif or .mp4 file writes one decodable video, one fr
 
 TEST_CASE("a video recording that cannot be written stops with the reason and leaves no file") {
   Harness h;
-  emptyGrid(h);
+  emptyGrid(h, 20, 12, {1, 5}, {18, 5});
   const fs::path dir = outputDir() / "blocked";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -89,7 +77,7 @@ TEST_CASE("a video recording that cannot be written stops with the reason and le
 
 TEST_CASE("a video recording on a full disk reports it when it stops and leaves no file, temporary or partial") {
   Harness h;
-  emptyGrid(h);
+  emptyGrid(h, 20, 12, {1, 5}, {18, 5});
   test_disk::TinyTmpfs disk(outputDir() / "tiny", 64);
   if (!disk.mounted) {
     WARN("full-disk recording case skipped: " << disk.why);

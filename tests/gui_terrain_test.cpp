@@ -20,23 +20,12 @@
 
 using namespace replan;
 using gui_test::Harness;
+using gui_test::emptyGrid;
 using scratch_files::slurp;
 using scratch_files::writeText;
 namespace fs = std::filesystem;
 
 namespace {
-
-void emptyGrid(Harness& h, int w, int hh, Point start, Point goal) {
-  GeneratorParams p;
-  p.kind = GeneratorKind::Empty;
-  p.width = w;
-  p.height = hh;
-  h.app().newGrid(p);
-  h.app().document().start = start;
-  h.app().document().goal = goal;
-  h.app().document().history.clear();
-  h.frames(2);
-}
 
 fs::path scratch(const std::string& name) { return scratch_files::freshFolder("terrain", name); }
 

@@ -17,24 +17,11 @@
 
 using namespace replan;
 using gui_test::Harness;
+using gui_test::emptyGrid;
 namespace key = replan::ui::key;
 namespace fs = std::filesystem;
 
 namespace {
-
-// An empty w x h grid with start and goal where the test wants them.
-void emptyGrid(Harness& h, int w, int hh, Point start, Point goal, Connectivity c = Connectivity::Eight) {
-  GeneratorParams p;
-  p.kind = GeneratorKind::Empty;
-  p.width = w;
-  p.height = hh;
-  p.connectivity = c;
-  h.app().newGrid(p);
-  h.app().document().start = start;
-  h.app().document().goal = goal;
-  h.app().document().history.clear();
-  h.frames(2);
-}
 
 // A 20x12 empty map, start (1,5), goal (18,5): `planner` runs `moves` agent moves (M key).
 const Navigator* runFewMoves(Harness& h, const std::string& planner, bool knownWorld, uint64_t moves) {

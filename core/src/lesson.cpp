@@ -24,11 +24,6 @@ namespace {
 
 constexpr uint64_t kMaxMoment = uint64_t{1} << 62;
 
-std::string quote(std::string_view s) {
-  constexpr size_t kMax = 40;
-  return "'" + std::string(s.substr(0, kMax)) + (s.size() > kMax ? "...'" : "'");
-}
-
 std::string typeName(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::table: return "a table";
@@ -118,7 +113,7 @@ void Parser::onlyKeys(const toml::table& t, const std::set<std::string>& known, 
     const std::string k(key.str());
     if (!known.count(k))
       fail(static_cast<int>(key.source().begin.line),
-           "unknown key " + quote(k) + where + " (known: " + joined({known.begin(), known.end()}) + ")");
+           "unknown key " + quoteForMessage(k) + where + " (known: " + joined({known.begin(), known.end()}) + ")");
   }
 }
 
@@ -160,7 +155,7 @@ double Parser::number(const toml::node& n, const std::string& key, double min, d
 std::string Parser::choice(const toml::node& n, const std::string& key, const std::vector<std::string>& choices) const {
   const std::string s = str(n, key);
   if (std::find(choices.begin(), choices.end(), s) == choices.end())
-    fail(n, "'" + key + "' = " + quote(s) + " is not one of " + joined(choices));
+    fail(n, "'" + key + "' = " + quoteForMessage(s) + " is not one of " + joined(choices));
   return s;
 }
 
@@ -297,7 +292,7 @@ void Parser::readPanes(const toml::table& root, const SearchOptions& base, Lesso
     if (!plannerNode) fail(item, "[[pane]] without 'planner = \"ID\"' (planners: " + joined(ids) + ")");
     const std::string id = str(*plannerNode, "planner");
     const PlannerInfo* info = findPlanner(id);
-    if (!info) fail(*plannerNode, "unknown planner " + quote(id) + " (planners: " + joined(ids) + ")");
+    if (!info) fail(*plannerNode, "unknown planner " + quoteForMessage(id) + " (planners: " + joined(ids) + ")");
     if (!info->supports(lesson.world.connectivity()))
       fail(*plannerNode, id + " needs 8-connected grids (connectivity = 8)");
     std::set<std::string> known = {"planner", "tie_break", "heuristic", "order"};
@@ -312,9 +307,9 @@ void Parser::readPanes(const toml::table& root, const SearchOptions& base, Lesso
       for (const PlannerInfo& p : plannerRegistry())
         for (const ParamSpec& spec : p.params)
           if (spec.id == k)
-            fail(line, "planner " + id + " has no parameter " + quote(k) + " (its parameters: " +
+            fail(line, "planner " + id + " has no parameter " + quoteForMessage(k) + " (its parameters: " +
                            (own.empty() ? "none" : joined(own)) + ")");
-      fail(line, "unknown key " + quote(k) + " in [[pane]] (known: " + joined({known.begin(), known.end()}) + ")");
+      fail(line, "unknown key " + quoteForMessage(k) + " in [[pane]] (known: " + joined({known.begin(), known.end()}) + ")");
     }
     LessonPane pane{id, searchOptions(*t, base), lineOf(item)};
     for (const ParamSpec& spec : info->params)
@@ -350,7 +345,7 @@ std::vector<WorldChange> Parser::readChanges(const toml::node& n, const LessonEv
     try {
       parsed = readWorldChanges(in, name_, &lesson.world);
     } catch (const MapError& e) {
-      fail(line, "'do' " + quote(text) + ": " + e.reason());
+      fail(line, "'do' " + quoteForMessage(text) + ": " + e.reason());
     }
     if (parsed.empty()) fail(line, "empty change in 'do' (expected e.g. \"block X,Y\" or \"free X,Y\")");
     for (WorldChange& c : parsed) {

@@ -32,12 +32,6 @@ namespace {
 constexpr size_t kMaxLineLength = static_cast<size_t>(Grid::kMaxSide) + 256;
 
 // Shortens user text quoted in a message.
-std::string quote(std::string_view s) {
-  constexpr size_t kMax = 40;
-  if (s.size() > kMax) return "'" + std::string(s.substr(0, kMax)) + "...'";
-  return "'" + std::string(s) + "'";
-}
-
 LineReader::Options mapLines() {
   LineReader::Options o;
   o.maxLineLength = kMaxLineLength;
@@ -48,32 +42,19 @@ std::string count(size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-// Splits on runs of spaces and tabs.
-std::vector<std::string_view> fields(std::string_view s) {
-  std::vector<std::string_view> out;
-  size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-    const size_t b = i;
-    while (i < s.size() && s[i] != ' ' && s[i] != '\t') ++i;
-    if (i > b) out.push_back(s.substr(b, i - b));
-  }
-  return out;
-}
-
 // A non-negative decimal integer (digits only); a reason on failure.
 bool parseCount(std::string_view token, const std::string& what, long long limit, int& out, std::string& reason) {
   const bool digits = !token.empty() && token.find_first_not_of("0123456789") == std::string_view::npos;
   if (!digits) {
     const bool negative = token.size() > 1 && token[0] == '-' &&
                           token.find_first_not_of("0123456789", 1) == std::string_view::npos;
-    reason = what + (negative ? " must not be negative, got " : " must be a non-negative integer, got ") + quote(token);
+    reason = what + (negative ? " must not be negative, got " : " must be a non-negative integer, got ") + quoteForMessage(token);
     return false;
   }
   long long v = 0;
   const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
   if (ec == std::errc::result_out_of_range || v > limit) {
-    reason = what + " " + quote(token) + " exceeds the limit of " + std::to_string(limit);
+    reason = what + " " + quoteForMessage(token) + " exceeds the limit of " + std::to_string(limit);
     return false;
   }
   out = static_cast<int>(v);
@@ -90,18 +71,18 @@ bool cellBlocked(char c, bool& blocked) {
 
 // One "key value" header line of a .map file.
 int readSizeHeader(LineReader& r, const char* key) {
-  const auto f = fields(r.line());
-  if (f.size() != 2) r.fail(std::string("expected '") + key + " N', got " + quote(r.line()));
+  const auto f = splitFields(r.line());
+  if (f.size() != 2) r.fail(std::string("expected '") + key + " N', got " + quoteForMessage(r.line()));
   int v = 0;
   std::string reason;
   if (!parseCount(f[1], key, Grid::kMaxSide, v, reason)) r.fail(reason);
-  if (v < 1) r.fail(std::string(key) + " must be at least 1, got " + quote(f[1]));
+  if (v < 1) r.fail(std::string(key) + " must be at least 1, got " + quoteForMessage(f[1]));
   return v;
 }
 
 // Checks that line r holds header `keys[i]`, with a message naming what went wrong.
 void expectHeaderKey(LineReader& r, const std::vector<std::string_view>& keys, size_t i, const char* form) {
-  const auto f = fields(r.line());
+  const auto f = splitFields(r.line());
   if (f.empty()) r.fail(std::string("expected header line '") + form + "', got an empty line");
   if (f[0] == keys[i]) return;
   for (size_t k = 0; k < i; ++k)
@@ -109,7 +90,7 @@ void expectHeaderKey(LineReader& r, const std::vector<std::string_view>& keys, s
   for (size_t k = i + 1; k < keys.size(); ++k)
     if (f[0] == keys[k])
       r.fail("missing header line '" + std::string(form) + "' before '" + std::string(keys[k]) + "'");
-  r.fail(std::string("bad header line: expected '") + form + "', got " + quote(r.line()));
+  r.fail(std::string("bad header line: expected '") + form + "', got " + quoteForMessage(r.line()));
 }
 
 std::string errnoText(const std::string& path, int err) { return path + ": " + std::strerror(err); }
@@ -144,7 +125,7 @@ Grid readMapWith(std::istream& in, const std::string& name, Connectivity connect
 
   if (!r.next()) r.failAt(1, "empty file (expected a MovingAI map starting with 'type octile')");
   expectHeaderKey(r, keys, 0, forms[0]);
-  if (fields(r.line()).size() != 2) r.fail("expected 'type <name>' (e.g. 'type octile'), got " + quote(r.line()));
+  if (splitFields(r.line()).size() != 2) r.fail("expected 'type <name>' (e.g. 'type octile'), got " + quoteForMessage(r.line()));
 
   int height = 0, width = 0;
   for (size_t i = 1; i < 4; ++i) {
@@ -152,7 +133,7 @@ Grid readMapWith(std::istream& in, const std::string& name, Connectivity connect
     expectHeaderKey(r, keys, i, forms[i]);
     if (i == 1) height = readSizeHeader(r, "height");
     if (i == 2) width = readSizeHeader(r, "width");
-    if (i == 3 && fields(r.line()).size() != 1) r.fail("expected 'map', got " + quote(r.line()));
+    if (i == 3 && splitFields(r.line()).size() != 1) r.fail("expected 'map', got " + quoteForMessage(r.line()));
   }
 
   // Grows with the input, so a header promising a huge map costs nothing until rows arrive.
@@ -180,7 +161,7 @@ Grid readMapWith(std::istream& in, const std::string& name, Connectivity connect
   }
   while (r.next())
     if (!r.line().empty())
-      r.fail("extra non-blank line after the " + std::to_string(height) + " map rows: " + quote(r.line()));
+      r.fail("extra non-blank line after the " + std::to_string(height) + " map rows: " + quoteForMessage(r.line()));
 
   Grid grid(width, height, connectivity);
   for (size_t i = 0; i < bits.size(); ++i)
@@ -272,7 +253,7 @@ std::vector<ScenarioEntry> readScenario(std::istream& in, const std::string& nam
       continue;
     }
     if (firstBlank) r.failAt(firstBlank, "empty line inside the scenario (only allowed at the end of the file)");
-    const auto f = fields(line);
+    const auto f = splitFields(line);
 
     if (r.lineNo() == 1 && f[0] == "version") {
       // A finite number: from_chars reads "nan" and "inf", and "1e999" only as out of range.
@@ -282,7 +263,7 @@ std::vector<ScenarioEntry> readScenario(std::istream& in, const std::string& nam
         const auto [end, ec] = std::from_chars(f[1].data(), f[1].data() + f[1].size(), v);
         ok = ec == std::errc() && end == f[1].data() + f[1].size() && std::isfinite(v) && v >= 0;
       }
-      if (!ok) r.fail("expected 'version N' with N a non-negative number (e.g. 'version 1'), got " + quote(line));
+      if (!ok) r.fail("expected 'version N' with N a non-negative number (e.g. 'version 1'), got " + quoteForMessage(line));
       sawVersion = true;
       continue;
     }
@@ -317,8 +298,8 @@ std::vector<ScenarioEntry> readScenario(std::istream& in, const std::string& nam
     const std::string_view opt = f[8];
     const auto [end, ec] = std::from_chars(opt.data(), opt.data() + opt.size(), e.optimal);
     if (ec != std::errc() || end != opt.data() + opt.size() || !std::isfinite(e.optimal))
-      r.fail("optimal length must be a number, got " + quote(opt));
-    if (e.optimal < 0) r.fail("optimal length must not be negative, got " + quote(opt));
+      r.fail("optimal length must be a number, got " + quoteForMessage(opt));
+    if (e.optimal < 0) r.fail("optimal length must not be negative, got " + quoteForMessage(opt));
 
     const std::string size = std::to_string(e.mapWidth) + "x" + std::to_string(e.mapHeight);
     for (const auto& [p, what] : {std::pair{e.start, "start"}, std::pair{e.goal, "goal"}})
@@ -348,7 +329,7 @@ void writeScenario(std::ostream& out, const std::vector<ScenarioEntry>& entries)
   out << "version 1\n";
   for (const ScenarioEntry& e : entries) {
     if (e.map.empty() || e.map.find_first_of(" \t\r\n") != std::string::npos)
-      throw std::invalid_argument("scenario map name " + quote(e.map) + " must be non-empty and contain no blanks");
+      throw std::invalid_argument("scenario map name " + quoteForMessage(e.map) + " must be non-empty and contain no blanks");
     out << e.bucket << '\t' << e.map << '\t' << e.mapWidth << '\t' << e.mapHeight << '\t' << e.start.x << '\t'
         << e.start.y << '\t' << e.goal.x << '\t' << e.goal.y << '\t' << formatOptimal(e.optimal) << '\n';
   }

@@ -12,24 +12,6 @@ namespace replan {
 
 namespace {
 
-std::vector<std::string_view> fields(std::string_view s) {
-  std::vector<std::string_view> out;
-  size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-    const size_t b = i;
-    while (i < s.size() && s[i] != ' ' && s[i] != '\t') ++i;
-    if (i > b) out.push_back(s.substr(b, i - b));
-  }
-  return out;
-}
-
-std::string quote(std::string_view s) {
-  constexpr size_t kMax = 40;
-  if (s.size() > kMax) return "'" + std::string(s.substr(0, kMax)) + "...'";
-  return "'" + std::string(s) + "'";
-}
-
 bool printable(char c) { return c > ' ' && c < 127; }
 
 }  // namespace
@@ -55,17 +37,17 @@ TerrainCosts readTerrainCosts(std::istream& in, const std::string& name) {
   TerrainCosts costs;
   std::array<int, 256> givenAt{};
   while (r.next()) {
-    const auto f = fields(r.line());
+    const auto f = splitFields(r.line());
     if (f.empty()) continue;
-    if (f.size() != 2) r.fail("expected 'LETTER COST' (e.g. 'S 3'), got " + quote(r.line()));
-    if (f[0].size() != 1) r.fail("a terrain letter is one character, got " + quote(f[0]));
+    if (f.size() != 2) r.fail("expected 'LETTER COST' (e.g. 'S 3'), got " + quoteForMessage(r.line()));
+    if (f[0].size() != 1) r.fail("a terrain letter is one character, got " + quoteForMessage(f[0]));
     const char letter = f[0][0];
     if (!printable(letter)) r.fail("terrain letter " + describeChar(letter) + " is not a printable character");
     int cost = 0;
     const auto [end, ec] = std::from_chars(f[1].data(), f[1].data() + f[1].size(), cost);
     const bool digits = f[1].find_first_not_of("0123456789") == std::string_view::npos;
     if (!digits || ec != std::errc{} || end != f[1].data() + f[1].size() || cost > 255)
-      r.fail("cost of '" + std::string(1, letter) + "' must be an integer 0..255 (0 = blocked), got " + quote(f[1]));
+      r.fail("cost of '" + std::string(1, letter) + "' must be an integer 0..255 (0 = blocked), got " + quoteForMessage(f[1]));
     int& first = givenAt[static_cast<unsigned char>(letter)];
     if (first) r.fail("letter '" + std::string(1, letter) + "' given twice (first at line " + std::to_string(first) + ")");
     first = r.lineNo();

@@ -36,11 +36,6 @@ std::string_view nextWord(std::string_view& s) {
 }
 
 // Shortens user text quoted in a message.
-std::string quoted(std::string_view s) {
-  constexpr size_t kMax = 40;
-  return "'" + std::string(s.substr(0, kMax)) + (s.size() > kMax ? "...'" : "'");
-}
-
 // Parses an optionally signed decimal integer at the front of s (no leading
 // '+', no spaces), removing it. Returns false if there is none or it overflows.
 template <class Int>
@@ -58,7 +53,7 @@ WorldChange parseLine(std::string_view text, const std::string& name, int line, 
   auto fail = [&](const std::string& reason) { return MapError(name, line, reason); };
   std::string_view rest = text;
   const std::string_view at = nextWord(rest);
-  if (at != "at") throw fail(std::string(kExpected) + ", got " + quoted(at));
+  if (at != "at") throw fail(std::string(kExpected) + ", got " + quoteForMessage(at));
 
   const std::string_view stepText = nextWord(rest);
   if (stepText.empty()) throw fail("missing STEP after 'at' (" + std::string(kExpected) + ")");
@@ -66,14 +61,14 @@ WorldChange parseLine(std::string_view text, const std::string& name, int line, 
   change.line = line;
   std::string_view stepRest = stepText;
   if (stepText.front() == '-' || !takeInteger(stepRest, change.atMove) || !stepRest.empty())
-    throw fail("step " + quoted(stepText) + " is not a non-negative integer");
+    throw fail("step " + quoteForMessage(stepText) + " is not a non-negative integer");
 
   const std::string_view verb = nextWord(rest);
   if (verb.empty()) throw fail("missing 'block', 'free' or 'cost' after the step");
   const bool isCost = verb == "cost";
   if (verb == "block") change.blocked = true;
   else if (verb == "free") change.blocked = false;
-  else if (!isCost) throw fail("unknown change " + quoted(verb) + " (expected 'block', 'free' or 'cost')");
+  else if (!isCost) throw fail("unknown change " + quoteForMessage(verb) + " (expected 'block', 'free' or 'cost')");
 
   std::string_view coords = trim(rest);
   if (coords.empty()) throw fail("missing coordinates X,Y after '" + std::string(verb) + "'");
@@ -88,19 +83,19 @@ WorldChange parseLine(std::string_view text, const std::string& name, int line, 
     std::string_view costRest = costText;
     unsigned value = 0;
     if (costText.front() == '-' || !takeInteger(costRest, value) || !costRest.empty() || value > 255)
-      throw fail("cost " + quoted(costText) + " is not an integer in 0..255 (0 = blocked)");
+      throw fail("cost " + quoteForMessage(costText) + " is not an integer in 0..255 (0 = blocked)");
     change.cost = static_cast<uint8_t>(value);
     change.blocked = value == 0;
   }
   const std::string_view coordsText = coords;
-  const std::string badCoords = "coordinates " + quoted(coordsText) + " are not X,Y (two integers)";
+  const std::string badCoords = "coordinates " + quoteForMessage(coordsText) + " are not X,Y (two integers)";
   if (!takeInteger(coords, change.cell.x)) throw fail(badCoords);
   coords = trim(coords);
   if (coords.empty() || coords.front() != ',') throw fail(badCoords);
   coords = trim(coords.substr(1));
   if (!takeInteger(coords, change.cell.y)) throw fail(badCoords);
   coords = trim(coords);
-  if (!coords.empty()) throw fail("unexpected " + quoted(coords) + " after the coordinates");
+  if (!coords.empty()) throw fail("unexpected " + quoteForMessage(coords) + " after the coordinates");
 
   if (grid && !grid->inBounds(change.cell))
     throw fail("cell (" + std::to_string(change.cell.x) + "," + std::to_string(change.cell.y) + ") is outside the " +

@@ -16,7 +16,9 @@
 #include <istream>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "replan/map_io.h"
 
@@ -60,6 +62,12 @@ class LineReader {
 
 // Shows a character in a message: 'x' when printable, else its byte value.
 std::string describeChar(char c);
+
+// Shows text in a message: 'text', cut to 40 characters with "...".
+std::string quoteForMessage(std::string_view s);
+
+// The fields of a line split on runs of spaces and tabs (views into `s`).
+std::vector<std::string_view> splitFields(std::string_view s);
 
 // MapError unless `path` names a regular file that opens for reading:
 // "FILE: No such file or directory", "FILE: is a directory",
