@@ -49,12 +49,16 @@ TEST_CASE("a lesson from the command line plays to its first pause, Space resume
   CHECK(app.paneCount() == 2);
   CHECK(app.pane(0).config().plannerId == "forward-astar");
   CHECK(app.pane(1).config().plannerId == "dstar-lite");
-  CHECK(app.settings().speed == 6.0f);
+  CHECK(app.speed() == 6.0f);                   // the lesson's speed plays it
+  CHECK(app.settings().speed != 6.0f);           // and the saved setting stays the user's
+  const float savedSpeed = app.settings().speed;
   CHECK(app.playing());
   CHECK(app.captionDrawn() == "Both agents see an empty room: both plan the straight line to the goal.");
   CHECK(app.document().path.empty());  // Save never writes over the lesson
 
   app.setSpeed(600.0f);  // 10 steps a frame
+  CHECK(app.speed() == 600.0f);
+  CHECK(app.settings().speed == savedSpeed);
   REQUIRE(playUntilPaused(h, 600));
   h.frame();
   CHECK_FALSE(app.playing());
@@ -102,8 +106,10 @@ TEST_CASE("File > Open and recent files open a lesson, another map closes it", "
   REQUIRE_FALSE(app.settings().recentFiles.empty());
   CHECK(fs::path(app.settings().recentFiles.front()).filename() == "02-replan-vs-repair.lesson");
   h.frame();
+  CHECK(app.speed() == 6.0f);
   app.openFile(REPLAN_ASSETS_DIR "/maps/demo.map");
   CHECK(app.lesson() == nullptr);
+  CHECK(app.speed() == app.settings().speed);  // the lesson's speed went with it
   app.requestOpen(app.settings().recentFiles[1]);
   CHECK(app.lesson() != nullptr);
   // Screenshots (and recorded frames) of a lesson have its caption strip on

@@ -18,11 +18,6 @@ namespace fs = std::filesystem;
 namespace replan::ui {
 
 namespace {
-// Stepping stops for the frame after this much work, so a big run stays
-// responsive: it continues on the next frame.
-// Narrate step by step only while a frame takes a few steps; beyond that the
-// log would scroll faster than anyone can read.
-constexpr int kNarrateMaxSteps = 20;
 constexpr size_t kMaxMessages = 500;
 
 std::string pointText(Point p) { return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; }
@@ -34,13 +29,21 @@ App::App(AppOptions options)
       autosave_(configDir_, notes()),
       editor_(doc_,
               {[this](Point p) {
-                 return std::any_of(panes_.begin(), panes_.end(),
-                                    [&](const auto& pane) { return pane->run.wouldRefuse(p); });
+                 for (int i = 0; i < paneCount(); ++i)
+                   if (pane(i).wouldRefuse(p)) return true;
+                 return false;
                },
                [this](Point p, uint8_t cost) {
-                 for (auto& pane : panes_) pane->run.setTrueCost(p, cost);
+                 for (int i = 0; i < paneCount(); ++i) pane(i).setTrueCost(p, cost);
                }},
               notes()),
+      scheduler_(doc_, notes(),
+                 {[this] {  // the runs (re)started: a new run summary, and the recording's first frame
+                    summaryShownForRun_ = false;
+                    showSummary_ = false;
+                    captureRecordingFrame();
+                  },
+                  [this] { captureRecordingFrame(); }}),
       recorder_(notes(), [this](int& w, int& h) { return capturePanes(w, h); }) {
   std::string settingsProblem;
   if (options_.persist) settings_ = loadSettings(settingsPath(), &settingsProblem);
@@ -48,8 +51,8 @@ App::App(AppOptions options)
   cfg.plannerId = findPlanner(settings_.plannerId) ? settings_.plannerId : defaultPlanner().id;
   cfg.knownWorld = settings_.knownWorld;
   cfg.sensorRadius = settings_.sensorRadius;
-  panes_.push_back(std::make_unique<Pane>());
-  panes_[0]->run.setConfig(cfg);
+  pane(0).setConfig(cfg);
+  syncPaneViews();
   genParams_.width = doc_.grid.width();
   genParams_.height = doc_.grid.height();
 
@@ -82,129 +85,24 @@ std::string App::windowTitle() const { return "replan - " + doc_.displayName() +
 
 // --- runs -------------------------------------------------------------------
 
-bool App::anyActive() const {
-  return std::any_of(panes_.begin(), panes_.end(), [](const auto& p) { return p->run.active(); });
-}
-
-bool App::allDone() const {
-  return std::all_of(panes_.begin(), panes_.end(), [](const auto& p) { return p->run.done(); });
-}
-
-void App::startRuns() {
-  if (lesson_) {
-    startLessonRuns();
-  } else {
-    for (auto& p : panes_)
-      if (!p->run.start(doc_.grid, doc_.start, doc_.goal))
-        setMessage("cannot start " + p->run.displayName() + ": " + p->run.error());
+void App::syncPaneViews() {
+  while (views_.size() > static_cast<size_t>(paneCount())) {
+    views_.back()->renderer.releaseTexture();
+    views_.pop_back();
   }
-  summaryShownForRun_ = false;
-  showSummary_ = false;
-  pacer_.dropOwed();
-  if (recorder_.active()) captureRecordingFrame();
-}
-
-void App::play() {
-  runToEnd_ = false;
-  if (player_ && player_->paused()) {  // Space at a lesson's pause: go on from there
-    resumeLesson();
-    playing_ = !allDone() && !player_->paused();
-    return;
-  }
-  if (!anyActive() || allDone()) startRuns();
-  playing_ = !allDone() && !(player_ && player_->paused());
-}
-
-void App::pause() {
-  playing_ = false;
-  runToEnd_ = false;
-}
-
-void App::togglePlay() {
-  if (playing()) pause();
-  else play();
-}
-
-void App::stepOnce(Granularity g) {
-  pause();
-  if (!anyActive()) {
-    startRuns();
-    if (g == Granularity::Expansion) return;  // starting shows the first search's initial state
-  }
-  if (player_) {  // a lesson steps through its player: its changes, captions and pauses
-    auto moves = [&] {
-      uint64_t m = 0;
-      for (const auto& p : panes_) m += p->run.result().moves;
-      return m;
-    };
-    const uint64_t before = moves();
-    do stepLesson();
-    while (g == Granularity::Move && !player_->paused() && !player_->finished() && moves() == before);
-    if (recorder_.active()) captureRecordingFrame();
-    return;
-  }
-  for (auto& p : panes_) p->run.beginTick();
-  for (auto& p : panes_) {
-    p->run.setNarrate(true);
-    p->run.step(g);
-  }
-  if (recorder_.active()) captureRecordingFrame();
-}
-
-void App::runToEnd() {
-  if (!anyActive() || allDone()) startRuns();
-  runToEnd_ = !allDone();
-  playing_ = false;
+  while (views_.size() < static_cast<size_t>(paneCount())) views_.push_back(std::make_unique<PaneView>());
+  selected_ = std::min(selected_, paneCount() - 1);
 }
 
 void App::resetRun() {
-  pause();
-  player_.reset();
-  for (auto& p : panes_) p->run.stop();
+  scheduler_.reset();
   showSummary_ = false;
   setMessage("run reset");
 }
 
-void App::tick(float dt) {
-  if (!playing()) return;
-  int steps;
-  if (runToEnd_) {
-    steps = 1 << 30;
-  } else {
-    steps = pacer_.stepsOwed(static_cast<double>(settings_.speed), dt);
-  }
-  if (steps > 0) advance(steps, steps <= kNarrateMaxSteps);
-  if (allDone()) {
-    playing_ = false;
-    runToEnd_ = false;
-  }
-}
-
-void App::advance(int steps, bool narrate) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const double budget = pacer_.budgetMillis();
-  const Granularity g = runToEnd_ ? Granularity::Move : granularity_;
-  for (auto& p : panes_) p->run.setNarrate(narrate);
-  for (int i = 0; i < steps; ++i) {
-    if (player_) {  // one lesson step; a pause stops the playback
-      player_->step();
-      noteLessonPause();
-      if (player_->paused() || player_->finished()) break;
-      continue;
-    }
-    for (auto& p : panes_) {
-      p->run.beginTick();  // highlight what the last step changed, not the whole frame's work
-      p->run.step(g);
-    }
-    if (allDone()) break;
-    if ((i & 7) == 7 &&
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() > budget) {
-      pacer_.dropOwed();  // drop what did not fit; the slider asks for more than the machine gives
-      break;
-    }
-  }
-  pacer_.stepped(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  if (recorder_.active()) captureRecordingFrame();
+void App::setSpeed(float stepsPerSecond) {
+  if (scheduler_.lessonSpeed()) scheduler_.setLessonSpeed(stepsPerSecond);
+  else settings_.speed = stepsPerSecond;
 }
 
 // --- editing ----------------------------------------------------------------
@@ -222,7 +120,7 @@ void App::endStroke() {
             std::to_string(strokeCost_) + ")";
   }
   if (anyActive()) {
-    const bool known = panes_[0]->run.config().knownWorld;
+    const bool known = pane(0).config().knownWorld;
     line += known ? ": the planner is told at once" : ": the agent notices when it senses them";
   }
   noteAll(line);
@@ -276,18 +174,7 @@ void App::moveEndpoint(bool isStart, Point to) {
 }
 
 void App::endpointsMoved(bool startMoved, bool goalMoved) {
-  bool anyRefused = false;
-  for (auto& p : panes_) {
-    if (!p->run.active() || p->run.failed()) continue;
-    bool ok = true;
-    if (goalMoved) ok = p->run.moveGoal(doc_.goal) && ok;
-    if (startMoved) ok = p->run.relocateAgent(doc_.start) && ok;
-    if (!ok) {
-      p->run.start(doc_.grid, doc_.start, doc_.goal);  // what the run cannot follow starts over
-      anyRefused = true;
-    }
-  }
-  if (anyRefused) noteAll("a run could not follow the moved start/goal and starts over");
+  scheduler_.endpointsMoved(startMoved, goalMoved);
   showSummary_ = false;
 }
 
@@ -390,20 +277,11 @@ void App::setConnectivity(Connectivity c) {
 // --- run options --------------------------------------------------------------
 
 void App::applyRunConfig(const std::function<void(RunConfig&)>& change) {
-  const bool wasActive = anyActive();
-  for (auto& p : panes_) {
-    RunConfig c = p->run.config();
-    change(c);
-    if (!(c == p->run.config())) closeLesson("the run options changed");
-    p->run.setConfig(c);
-  }
-  if (wasActive && !anyActive()) {
-    pause();
-    setMessage("options changed: the run was reset");
-  }
-  settings_.plannerId = panes_[0]->run.config().plannerId;
-  settings_.knownWorld = panes_[0]->run.config().knownWorld;
-  settings_.sensorRadius = panes_[0]->run.config().sensorRadius;
+  scheduler_.applyConfig(change);
+  const RunConfig& first = pane(0).config();
+  settings_.plannerId = first.plannerId;
+  settings_.knownWorld = first.knownWorld;
+  settings_.sensorRadius = first.sensorRadius;
 }
 
 void App::setKnownWorld(bool known) { applyRunConfig([&](RunConfig& c) { c.knownWorld = known; }); }
@@ -411,43 +289,13 @@ void App::setSensorRadius(int r) { applyRunConfig([&](RunConfig& c) { c.sensorRa
 void App::setHeuristic(std::optional<Heuristic> h) { applyRunConfig([&](RunConfig& c) { c.heuristic = h; }); }
 void App::setTieBreak(TieBreak t) { applyRunConfig([&](RunConfig& c) { c.tieBreak = t; }); }
 
-void App::setPanePlanner(int pane, const std::string& plannerId) {
-  if (pane < 0 || pane >= paneCount() || !findPlanner(plannerId)) return;
-  RunConfig c = panes_[static_cast<size_t>(pane)]->run.config();
-  if (c.plannerId == plannerId) return;
-  c.plannerId = plannerId;
-  c.params.clear();
-  closeLesson("another planner was chosen");
-  const bool wasActive = anyActive();
-  // Panes step together, so changing one planner restarts them all.
-  panes_[static_cast<size_t>(pane)]->run.setConfig(c);
-  if (wasActive) resetRun();
-  if (pane == 0) settings_.plannerId = plannerId;
+void App::setPanePlanner(int i, const std::string& plannerId) {
+  if (scheduler_.setPlanner(i, plannerId) && i == 0) settings_.plannerId = plannerId;
 }
 
 void App::setPaneCount(int n) {
-  n = std::clamp(n, 1, 4);
-  if (n == paneCount()) return;
-  closeLesson("the number of panes changed");
-  resetRun();
-  const std::vector<std::string> defaults = defaultComparePlanners();
-  while (paneCount() < n) {
-    RunConfig c = panes_[0]->run.config();
-    c.params.clear();
-    const size_t k = static_cast<size_t>(paneCount());
-    std::string id = defaults[k % defaults.size()];
-    for (const auto& p : panes_)
-      if (p->run.config().plannerId == id) id = defaults[(k + 1) % defaults.size()];
-    c.plannerId = id;
-    panes_.push_back(std::make_unique<Pane>());
-    panes_.back()->run.setConfig(c);
-  }
-  while (paneCount() > n) {
-    panes_.back()->renderer.releaseTexture();
-    panes_.pop_back();
-  }
-  selected_ = std::min(selected_, n - 1);
-  setMessage(n == 1 ? "single planner" : "compare mode: " + std::to_string(n) + " panes");
+  scheduler_.setPaneCount(n);
+  syncPaneViews();
 }
 
 void App::setBrush(int size) { settings_.brush = std::clamp(size, 1, 15); }
@@ -469,11 +317,6 @@ void App::setPresentation(bool on) {
 }
 void App::setTheme(const std::string& name) {
   if (render::themeByName(name)) settings_.theme = name;
-}
-
-void App::noteAll(const std::string& line) {
-  for (auto& p : panes_)
-    if (p->run.active()) p->run.note(line);
 }
 
 void App::setMessage(std::string m) { message_ = std::move(m); }
@@ -503,20 +346,21 @@ render::DrawStyle App::drawStyle() const {
   return s;
 }
 
-render::GridScene App::sceneFor(const Pane& p) const {
+render::GridScene App::sceneFor(int i) const {
+  const RunController& run = pane(i);
   render::GridScene s;
-  if (const render::RunSession* run = p.run.session()) {
-    s = run->scene();  // the same scene `replan-cli render` draws
+  if (const render::RunSession* session = run.session()) {
+    s = session->scene();  // the same scene `replan-cli render` draws
   } else {
     s.world = &doc_.grid;
     s.revision = doc_.revision;
     s.start = doc_.start;
     s.goal = doc_.goal;
   }
-  s.title = p.run.displayName();
+  s.title = run.displayName();
   s.terrainLetters = &doc_.costs;
-  s.status = p.run.statusText();
-  if (p.run.failed()) s.status = "error: " + p.run.error();
+  s.status = run.statusText();
+  if (run.failed()) s.status = "error: " + run.error();
   return s;
 }
 
@@ -532,27 +376,28 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
   render::Rect area = panesArea_;
   if (area.width() < 16 || area.height() < 16) area = {{0, 0}, {800, 600}};
   render::LegendKeys legendKeys;
-  for (const auto& p : panes_)  // the selected planners, also before a run starts
-    if (const PlannerInfo* info = p->run.info()) legendKeys.add(*info);
+  for (int i = 0; i < paneCount(); ++i)  // the selected planners, also before a run starts
+    if (const PlannerInfo* info = pane(i).info()) legendKeys.add(*info);
   const float pad = 6.0f;
   const int w = std::max(64, static_cast<int>(area.width() + 2 * pad));
   const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), static_cast<float>(w) - 2 * pad, style, legendKeys).y;
-  const float captionH = lesson_ ? render::captionHeight(style) : 0.0f;  // a lesson's caption on top
+  const render::LessonPlayer* player = lessonPlayer();
+  const float captionH = lesson() ? render::captionHeight(style) : 0.0f;  // a lesson's caption on top
   const int h = std::max(64, static_cast<int>(captionH + area.height() + legendH + 3 * pad));
-  while (captureRenderers_.size() < panes_.size()) captureRenderers_.push_back(std::make_unique<render::GridRenderer>());
+  while (captureRenderers_.size() < views_.size()) captureRenderers_.push_back(std::make_unique<render::GridRenderer>());
   std::vector<render::Rect> rects;
-  if (panes_[0]->rect.width() > 16) {
-    for (const auto& p : panes_) rects.push_back(p->rect);
+  if (views_[0]->rect.width() > 16) {
+    for (const auto& v : views_) rects.push_back(v->rect);
   } else {
     rects = render::layoutPanes(area, paneCount());
   }
   const ImVec2 shift(pad - area.min.x, captionH + pad - area.min.y);
   const auto rgba = captureDrawing(w, h, style.theme.background, [&](ImDrawList* dl) {
     dl->AddRectFilled(ImVec2(0, 0), ImVec2(static_cast<float>(w), static_cast<float>(h)), style.theme.background);
-    if (lesson_)
-      render::drawCaption(dl, {{0, 0}, {static_cast<float>(w), captionH}}, player_ ? player_->caption() : "", style);
-    for (size_t i = 0; i < panes_.size(); ++i) {
-      const render::GridScene scene = sceneFor(*panes_[i]);
+    if (lesson())
+      render::drawCaption(dl, {{0, 0}, {static_cast<float>(w), captionH}}, player ? player->caption() : "", style);
+    for (size_t i = 0; i < views_.size(); ++i) {
+      const render::GridScene scene = sceneFor(static_cast<int>(i));
       const render::Rect r{{rects[i].min.x + shift.x, rects[i].min.y + shift.y},
                            {rects[i].max.x + shift.x, rects[i].max.y + shift.y}};
       render::drawPane(dl, r, scene, view_, *captureRenderers_[i], style);
@@ -566,11 +411,11 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
 }
 
 void App::captureRecordingFrame() {
-  if (!panes_.empty()) recorder_.captureFrame();
+  if (recorder_.active() && !views_.empty()) recorder_.captureFrame();
 }
 
 void App::startRecording(const std::string& dir) {
-  const int fps = std::clamp(static_cast<int>(std::lround(settings_.speed)), video::VideoWriter::kMinFps,
+  const int fps = std::clamp(static_cast<int>(std::lround(speed())), video::VideoWriter::kMinFps,
                              video::VideoWriter::kMaxGifFps);  // a video plays at the speed it was watched
   if (recorder_.start(dir, fps)) settings_.recordDir = recorder_.folder();
 }

@@ -24,9 +24,9 @@
 #include "replan/render/fonts.h"
 #include "replan/render/lesson_player.h"
 #include "run_controller.h"
+#include "run_scheduler.h"
 #include "settings.h"
 #include "shortcuts.h"
-#include "step_pacer.h"
 
 namespace replan::ui {
 
@@ -94,19 +94,23 @@ class App {
   const std::string& configDir() const { return configDir_; }
 
   // --- actions (menus, shortcuts and tests use the same entry points) ------
-  void togglePlay();
-  void play();
-  void pause();
-  bool playing() const { return playing_ || runToEnd_; }
-  void stepOnce(Granularity g);
-  void runToEnd();
+  void togglePlay() { scheduler_.togglePlay(); }
+  void play() { scheduler_.play(); }
+  void pause() { scheduler_.pause(); }
+  bool playing() const { return scheduler_.playing(); }
+  void stepOnce(Granularity g) { scheduler_.stepOnce(g); }
+  void runToEnd() { scheduler_.runToEnd(); }
   void resetRun();
   void undo();
   void redo();
-  void setSpeed(float stepsPerSecond) { settings_.speed = stepsPerSecond; }
+  // Steps per second: the saved setting, or an open lesson's own speed
+  // (which the slider and the keys then change, not the saved one).
+  float speed() const { return scheduler_.lessonSpeed().value_or(settings_.speed); }
+  void setSpeed(float stepsPerSecond);
   // The , and . keys: the speed times `factor`, within the slider's range.
   void scaleSpeed(float factor);
-  void setGranularity(Granularity g) { granularity_ = g; }
+  void setGranularity(Granularity g) { scheduler_.setGranularity(g); }
+  Granularity granularity() const { return scheduler_.granularity(); }
   void setTool(Tool t) { tool_ = t; }
   Tool tool() const { return tool_; }
   // The terrain brush: paints `letter` of the document's costs table with its
@@ -165,14 +169,15 @@ class App {
   // --- state, for panels and tests ------------------------------------------
   Document& document() { return doc_; }
   const Document& document() const { return doc_; }
-  int paneCount() const { return static_cast<int>(panes_.size()); }
-  RunController& pane(int i) { return panes_[static_cast<size_t>(i)]->run; }
+  int paneCount() const { return scheduler_.paneCount(); }
+  RunController& pane(int i) { return scheduler_.run(i); }
+  const RunController& pane(int i) const { return scheduler_.run(i); }
   // Where pane i's grid was drawn in the last frame (screen pixels).
-  const render::GridTransform& paneTransform(int i) const { return panes_[static_cast<size_t>(i)]->xf; }
-  const render::Rect& paneGridArea(int i) const { return panes_[static_cast<size_t>(i)]->gridArea; }
+  const render::GridTransform& paneTransform(int i) const { return paneView(i).xf; }
+  const render::Rect& paneGridArea(int i) const { return paneView(i).gridArea; }
   // What pane i draws now, and its renderer (cell colours of the last frame).
-  render::GridScene paneScene(int i) const { return sceneFor(*panes_[static_cast<size_t>(i)]); }
-  const render::GridRenderer& paneRenderer(int i) const { return panes_[static_cast<size_t>(i)]->renderer; }
+  render::GridScene paneScene(int i) const { return sceneFor(i); }
+  const render::GridRenderer& paneRenderer(int i) const { return paneView(i).renderer; }
   const render::ViewState& view() const { return view_; }
   // The first line of the hover tooltip over pane i's cell: "(3,4)  free, cost 3 's', start".
   std::string hoverText(int pane, Point cell) const;
@@ -181,7 +186,7 @@ class App {
   bool summaryVisible() const { return showSummary_; }
   int framesRecorded() const { return recorder_.frames(); }
   // Time the last frame() spent stepping the runs.
-  double lastStepMillis() const { return pacer_.stepMillis(); }
+  double lastStepMillis() const { return scheduler_.pacer().stepMillis(); }
   bool autosaveOffered() const { return offerAutosave_; }
   // Waits for a background autosave still running and takes its outcome.
   void settleAutosave() { autosave_.settle(); }
@@ -202,16 +207,16 @@ class App {
   // The lesson being played (app_lesson.cpp): nullptr when none is open, or
   // before its runs start. Editing the map keeps it (a replay starts on the
   // edited map); another map, a new grid, other planners or options close it.
-  const Lesson* lesson() const { return lesson_.get(); }
-  const render::LessonPlayer* lessonPlayer() const { return player_.get(); }
+  const Lesson* lesson() const { return scheduler_.lesson(); }
+  const render::LessonPlayer* lessonPlayer() const { return scheduler_.player(); }
   // The caption line the last frame drew over the panes.
   const std::string& captionDrawn() const { return lastCaptionDrawn_; }
   // The rows the Help window drew in the last frame (empty when it is closed).
   const std::vector<HelpRow>& helpDrawn() const { return helpDrawn_; }
 
  private:
-  struct Pane {
-    RunController run;
+  // What the GUI keeps of pane i besides its run (scheduler_.run(i)).
+  struct PaneView {
     render::GridRenderer renderer;
     render::GridTransform xf;
     render::Rect gridArea;
@@ -220,12 +225,12 @@ class App {
   enum class Drag : uint8_t { None, Paint, Erase, MoveStart, MoveGoal, Pan };
 
   // app.cpp: runs, edits, files
-  void startRuns();
-  bool anyActive() const;
-  bool allDone() const;
-  void tick(float dt);
-  void advance(int steps, bool narrate);
-  // Why a cost above 1 cannot be painted now ("" = it can): a run whose planner ignores terrain.
+  bool anyActive() const { return scheduler_.anyActive(); }
+  bool allDone() const { return scheduler_.allDone(); }
+  // One PaneView per pane of the scheduler (a removed pane's texture is released).
+  void syncPaneViews();
+  const PaneView& paneView(int i) const { return *views_[static_cast<size_t>(i)]; }
+  PaneView& paneView(int i) { return *views_[static_cast<size_t>(i)]; }
   void endStroke();
   void moveEndpoint(bool isStart, Point to);
   // Tells the active runs that doc_'s start and/or goal moved (mid-run).
@@ -234,12 +239,12 @@ class App {
   // `costs`: the new terrain letters table, undone with the grid.
   void replaceGrid(Grid g, Point start, Point goal, const std::string& label,
                    const std::optional<TerrainCosts>& costs = std::nullopt);
-  void noteAll(const std::string& line);
+  void noteAll(const std::string& line) { scheduler_.noteAll(line); }
   void setMessage(std::string m);      // the status line only
   void inform(std::string m);          // status line and Messages
   void reportError(std::string m);     // status line, Messages and stderr, in full
   void applyRunConfig(const std::function<void(RunConfig&)>& change);
-  render::GridScene sceneFor(const Pane& p) const;
+  render::GridScene sceneFor(int pane) const;
   render::DrawStyle drawStyle() const;
   void captureRecordingFrame();
   void writePanesPng(const std::string& path);  // throws on failure
@@ -267,16 +272,12 @@ class App {
   // app_view.cpp: the grid window
   void drawGridWindow(const render::Rect& area);
   void handleGridMouse(int paneIndex, const render::Rect& area, bool hovered);
-  void drawTooltip(const Pane& p, Point cell);
+  void drawTooltip(int pane, Point cell);
   void drawCompareTable(float width);
 
   // app_lesson.cpp
   bool openLesson(const std::string& path);
-  void closeLesson(const std::string& why);
-  void startLessonRuns();
-  void stepLesson();  // one LessonPlayer::step (a pause is left first)
-  void resumeLesson();
-  void noteLessonPause();  // a pause reached: playback stops, the status line says so
+  void closeLesson(const std::string& why) { scheduler_.closeLesson(why); }
   // The caption strip at the top of `area`; returns where the panes begin.
   float drawLessonCaption(ImDrawList* dl, const render::Rect& area, const render::DrawStyle& style);
 
@@ -303,7 +304,7 @@ class App {
   // Pane rectangles and the run summary's strip from the last frame (tests:
   // the summary never covers a pane).
  public:
-  const render::Rect& paneRect(int i) const { return panes_[static_cast<size_t>(i)]->rect; }
+  const render::Rect& paneRect(int i) const { return paneView(i).rect; }
   const render::Rect& summaryRect() const { return summaryRect_; }
 
  private:
@@ -316,16 +317,13 @@ class App {
   Settings settings_;
   Document doc_;
   Editor editor_;
-  std::vector<std::unique_ptr<Pane>> panes_;
+  RunScheduler scheduler_;
+  std::vector<std::unique_ptr<PaneView>> views_;
   render::ViewState view_;
   render::Rect panesArea_;  // where the panes were laid out in the last frame
   render::Rect summaryRect_;  // the run summary's strip below the panes (empty when hidden)
   int selected_ = 0;
 
-  bool playing_ = false;
-  bool runToEnd_ = false;
-  StepPacer pacer_;
-  Granularity granularity_ = Granularity::Expansion;
   Tool tool_ = Tool::Wall;
   char terrainLetter_ = 'g';
   uint8_t strokeCost_ = 0;         // what the stroke being dragged paints (0 = wall)
@@ -373,8 +371,6 @@ class App {
   bool screenshotRequested_ = false;
   std::vector<std::unique_ptr<render::GridRenderer>> captureRenderers_;
 
-  std::unique_ptr<Lesson> lesson_;
-  std::unique_ptr<render::LessonPlayer> player_;  // over the panes' sessions, while they run the lesson
   std::string lastCaptionDrawn_;
 
   std::string message_;

@@ -238,7 +238,7 @@ void App::shutdown() {
     else if (!offerAutosave_) autosave_.remove();
     writeSettingsFile();
   }
-  for (auto& p : panes_) p->renderer.releaseTexture();
+  for (auto& v : views_) v->renderer.releaseTexture();
   for (auto& r : captureRenderers_) r->releaseTexture();
 }
 

@@ -131,16 +131,16 @@ void App::openFileDialogForMap() {
 }
 
 void App::zoomCentre(float factor) {
-  if (panes_.empty()) return;
-  const render::Rect& a = panes_[0]->gridArea;
+  if (views_.empty()) return;
+  const render::Rect& a = views_[0]->gridArea;
   render::zoomAt(view_, a, doc_.grid.width(), doc_.grid.height(),
                  ImVec2((a.min.x + a.max.x) * 0.5f, (a.min.y + a.max.y) * 0.5f), factor);
 }
 
 void App::scaleSpeed(float factor) {
-  settings_.speed = std::clamp(settings_.speed * factor, kMinSpeed, kMaxSpeed);
+  setSpeed(std::clamp(speed() * factor, kMinSpeed, kMaxSpeed));
   char text[64];
-  std::snprintf(text, sizeof text, "speed: %.0f steps/s", static_cast<double>(settings_.speed));
+  std::snprintf(text, sizeof text, "speed: %.0f steps/s", static_cast<double>(speed()));
   setMessage(text);
 }
 

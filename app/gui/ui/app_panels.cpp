@@ -150,8 +150,8 @@ void App::drawMenuBar() {
     item("Run to end", Command::RunToEnd);
     item("Reset", Command::Reset);
     ImGui::Separator();
-    item("Faster", Command::Faster, false, settings_.speed < kMaxSpeed);
-    item("Slower", Command::Slower, false, settings_.speed > kMinSpeed);
+    item("Faster", Command::Faster, false, speed() < kMaxSpeed);
+    item("Slower", Command::Slower, false, speed() > kMinSpeed);
     ImGui::Separator();
     item("Next planner", Command::NextPlanner);
     item("Previous planner", Command::PreviousPlanner);
@@ -321,15 +321,17 @@ void App::drawRunSection() {
       fileDialog_.open(FileDialog::Mode::Folder, kRecordDialogTitle, settings_.recordDir);
     }
   }
-  ImGui::SliderFloat("Speed", &settings_.speed, kMinSpeed, kMaxSpeed, "%.0f steps/s", ImGuiSliderFlags_Logarithmic);
+  float stepsPerSecond = speed();
+  if (ImGui::SliderFloat("Speed", &stepsPerSecond, kMinSpeed, kMaxSpeed, "%.0f steps/s", ImGuiSliderFlags_Logarithmic))
+    setSpeed(stepsPerSecond);
   helpMarker("From one step per second to thousands per frame; big runs are spread over frames. "
              "The , and . keys halve and double it.");
-  int g = granularity_ == Granularity::Expansion ? 0 : 1;
+  int g = granularity() == Granularity::Expansion ? 0 : 1;
   ImGui::TextUnformatted(paneCount() > 1 ? "Step panes by" : "Play by");
   ImGui::SameLine();
-  if (ImGui::RadioButton("expansion", &g, 0)) granularity_ = Granularity::Expansion;
+  if (ImGui::RadioButton("expansion", &g, 0)) setGranularity(Granularity::Expansion);
   ImGui::SameLine();
-  if (ImGui::RadioButton("agent move", &g, 1)) granularity_ = Granularity::Move;
+  if (ImGui::RadioButton("agent move", &g, 1)) setGranularity(Granularity::Move);
 }
 
 void App::drawEditSection() {

@@ -20,8 +20,9 @@ void App::frame() {
   ImGuiIO& io = ImGui::GetIO();
   applyStyle();
   handleShortcuts();
-  pacer_.frameStarted();
-  tick(io.DeltaTime);
+  syncPaneViews();
+  scheduler_.pacer().frameStarted();
+  scheduler_.tick(io.DeltaTime, speed());
 
   drawMenuBar();
   const float top = ImGui::GetFrameHeight();
@@ -36,7 +37,7 @@ void App::frame() {
   drawHelp();
   drawSummary();
   const double frameMillis = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  pacer_.frameEnded(frameMillis);
+  scheduler_.pacer().frameEnded(frameMillis);
 
   if (options_.persist && !quitRequested_) autosave_.tick(doc_, editor_.serial(), options_.autosaveSeconds);
   else autosave_.poll();
@@ -70,21 +71,21 @@ void App::drawGridWindow(const render::Rect& area) {
                          ImGui::GetTextLineHeightWithSpacing() * static_cast<float>(std::max<size_t>(1, summaryLines().size()))
                    : 0.0f;
   render::LegendKeys legendKeys;
-  for (const auto& p : panes_)  // the selected planners, also before a run starts
-    if (const PlannerInfo* info = p->run.info()) legendKeys.add(*info);
+  for (int i = 0; i < paneCount(); ++i)  // the selected planners, also before a run starts
+    if (const PlannerInfo* info = pane(i).info()) legendKeys.add(*info);
   legendKeys.addTerrain(doc_.grid, &doc_.costs);
   const float legendW = area.width() - 2 * pad;
   const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), legendW, style, legendKeys).y;
   render::Rect panesArea{{area.min.x + pad, area.min.y + pad},
                          {area.max.x - pad, area.max.y - statusH - tableH - summaryH - legendH - 2 * pad}};
-  if (lesson_) panesArea.min.y = drawLessonCaption(dl, panesArea, style);  // the lesson's caption line
+  if (lesson()) panesArea.min.y = drawLessonCaption(dl, panesArea, style);  // the lesson's caption line
   panesArea_ = panesArea;
   const std::vector<render::Rect> rects = render::layoutPanes(panesArea, paneCount());
   for (int i = 0; i < paneCount(); ++i) {
-    Pane& p = *panes_[static_cast<size_t>(i)];
+    PaneView& p = paneView(i);
     p.rect = rects[static_cast<size_t>(i)];
     const render::GridScene scene = [&] {
-      render::GridScene s = sceneFor(p);
+      render::GridScene s = sceneFor(i);
       // Show a dragged start/goal where it would land.
       if (dragPane_ >= 0 && dragTarget_ && drag_ == Drag::MoveStart) s.start = *dragTarget_;
       if (dragPane_ >= 0 && dragTarget_ && drag_ == Drag::MoveGoal) s.goal = *dragTarget_;
@@ -105,7 +106,7 @@ void App::drawGridWindow(const render::Rect& area) {
     ImGui::PopID();
     handleGridMouse(i, p.gridArea, hovered);
     if (hovered && drag_ == Drag::None)
-      if (auto cell = p.xf.screenToCell(ImGui::GetIO().MousePos)) drawTooltip(p, *cell);
+      if (auto cell = p.xf.screenToCell(ImGui::GetIO().MousePos)) drawTooltip(i, *cell);
   }
 
   float y = panesArea.max.y + pad;
@@ -126,7 +127,7 @@ void App::drawGridWindow(const render::Rect& area) {
   if (playing()) {  // how the machine keeps up: frame rate and where a frame's time goes
     char perf[96];
     std::snprintf(perf, sizeof perf, "  %.0f fps (steps %.1f ms, UI %.1f ms)", ImGui::GetIO().Framerate,
-                  pacer_.stepMillis(), pacer_.uiMillis());
+                  scheduler_.pacer().stepMillis(), scheduler_.pacer().uiMillis());
     status += perf;
   }
   if (!message_.empty()) status += "  |  " + message_;
@@ -136,7 +137,7 @@ void App::drawGridWindow(const render::Rect& area) {
 
 void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
   ImGuiIO& io = ImGui::GetIO();
-  Pane& p = *panes_[static_cast<size_t>(i)];
+  PaneView& p = paneView(i);
   const std::optional<Point> cell = p.xf.screenToCell(io.MousePos);
   const int w = doc_.grid.width(), h = doc_.grid.height();
 
@@ -211,9 +212,8 @@ void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
 }
 
 std::string App::hoverText(int pane, Point cell) const {
-  const Pane& p = *panes_[static_cast<size_t>(pane)];
   const Cell c = doc_.grid.index(cell);
-  const Navigator* nav = p.run.navigator();
+  const Navigator* nav = this->pane(pane).navigator();
   const Grid& world = nav ? nav->trueWorld() : doc_.grid;
   std::string what = world.blocked(c) ? "blocked" : "free";
   if (!world.blocked(c) && doc_.hasTerrain()) {
@@ -231,14 +231,11 @@ std::string App::hoverText(int pane, Point cell) const {
   return "(" + std::to_string(cell.x) + "," + std::to_string(cell.y) + ")  " + what;
 }
 
-void App::drawTooltip(const Pane& p, Point cell) {
+void App::drawTooltip(int i, Point cell) {
   ImGui::BeginTooltip();
   const Cell c = doc_.grid.index(cell);
-  int paneIndex = 0;
-  for (int i = 0; i < paneCount(); ++i)
-    if (panes_[static_cast<size_t>(i)].get() == &p) paneIndex = i;
-  ImGui::TextUnformatted(hoverText(paneIndex, cell).c_str());
-  const Planner* planner = p.run.planner();
+  ImGui::TextUnformatted(hoverText(i, cell).c_str());
+  const Planner* planner = pane(i).planner();
   if (planner && planner->status() != Status::Idle) {
     const CellView v = planner->cellView(c);
     std::string values;
@@ -263,21 +260,22 @@ void App::drawCompareTable(float width) {
   ImGui::TableHeadersRow();
   // The best value of each of the paper's metrics among the panes that reached the goal.
   double bestExp = kInf, bestCost = kInf, bestMs = kInf;
-  for (const auto& p : panes_) {
-    const NavigationResult r = p->run.result();
+  for (int i = 0; i < paneCount(); ++i) {
+    const NavigationResult r = pane(i).result();
     if (!r.reached) continue;
     bestExp = std::min(bestExp, static_cast<double>(r.expanded));
     bestCost = std::min(bestCost, r.cost);
     bestMs = std::min(bestMs, r.planningMillis);
   }
   const ImVec4 best(0.35f, 0.85f, 0.45f, 1.0f);
-  for (const auto& p : panes_) {
-    const NavigationResult r = p->run.result();
+  for (int i = 0; i < paneCount(); ++i) {
+    const RunController& run = pane(i);
+    const NavigationResult r = run.result();
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(p->run.displayName().c_str());
+    ImGui::TextUnformatted(run.displayName().c_str());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(p->run.statusText().c_str());
+    ImGui::TextUnformatted(run.statusText().c_str());
     auto cell = [&](const std::string& text, bool isBest) {
       ImGui::TableNextColumn();
       if (isBest) ImGui::TextColored(best, "%s", text.c_str());
