@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "capture.h"
+#include "panels.h"
 #include "replan/render/caption.h"
 #include "replan/map_io.h"
 
@@ -39,8 +40,8 @@ App::App(AppOptions options)
               notes()),
       scheduler_(doc_, notes(),
                  {[this] {  // the runs (re)started: a new run summary, and the recording's first frame
-                    summaryShownForRun_ = false;
-                    showSummary_ = false;
+                    panels_.summaryShownForRun = false;
+                    panels_.showSummary = false;
                     captureRecordingFrame();
                   },
                   [this] { captureRecordingFrame(); }}),
@@ -53,8 +54,8 @@ App::App(AppOptions options)
   cfg.sensorRadius = settings_.sensorRadius;
   pane(0).setConfig(cfg);
   syncPaneViews();
-  genParams_.width = doc_.grid.width();
-  genParams_.height = doc_.grid.height();
+  panels_.genParams.width = doc_.grid.width();
+  panels_.genParams.height = doc_.grid.height();
 
   if (options_.knownWorld) setKnownWorld(*options_.knownWorld);
   if (!options_.planners.empty()) {
@@ -69,7 +70,7 @@ App::App(AppOptions options)
   if (options_.persist) autosave_.removeLeftovers();  // of saves that were killed: never needed again
   if (options_.persist && autosave_.exists()) {
     offerAutosave_ = true;
-    openAutosavePopup_ = true;
+    panels_.openAutosavePopup = true;
   }
   if (!settingsProblem.empty()) reportError(settingsProblem);
 }
@@ -96,7 +97,7 @@ void App::syncPaneViews() {
 
 void App::resetRun() {
   scheduler_.reset();
-  showSummary_ = false;
+  panels_.showSummary = false;
   setMessage("run reset");
 }
 
@@ -175,7 +176,7 @@ void App::moveEndpoint(bool isStart, Point to) {
 
 void App::endpointsMoved(bool startMoved, bool goalMoved) {
   scheduler_.endpointsMoved(startMoved, goalMoved);
-  showSummary_ = false;
+  panels_.showSummary = false;
 }
 
 void App::applyHistory(const Edit& e, EditSide side) {
@@ -267,6 +268,11 @@ void App::newGrid(const GeneratorParams& p) {
   }
 }
 
+void App::clearWalls() {
+  Grid g(doc_.grid.width(), doc_.grid.height(), doc_.grid.connectivity());
+  replaceGrid(std::move(g), doc_.start, doc_.goal, "clear");
+}
+
 void App::setConnectivity(Connectivity c) {
   if (doc_.grid.connectivity() == c) return;
   Grid g = doc_.grid;
@@ -291,6 +297,16 @@ void App::setTieBreak(TieBreak t) { applyRunConfig([&](RunConfig& c) { c.tieBrea
 
 void App::setPanePlanner(int i, const std::string& plannerId) {
   if (scheduler_.setPlanner(i, plannerId) && i == 0) settings_.plannerId = plannerId;
+}
+
+void App::setPaneParam(int i, const std::string& paramId, double value) {
+  if (i < 0 || i >= paneCount()) return;
+  RunConfig c = pane(i).config();
+  c.setParam(paramId, value);
+  if (c == pane(i).config()) return;
+  const bool wasActive = anyActive();
+  pane(i).setConfig(c);
+  if (wasActive) resetRun();  // panes step together
 }
 
 void App::setPaneCount(int n) {
@@ -335,6 +351,23 @@ void App::reportError(std::string m) {
 }
 
 // --- drawing helpers ---------------------------------------------------------
+
+void App::applyStyle() {
+  const bool light = settings_.theme == "light";
+  const std::string theme = light ? "light" : "dark";
+  if (styleApplied_ && appliedTheme_ == theme && appliedPresentation_ == settings_.presentation) return;
+  if (light) ImGui::StyleColorsLight();
+  else ImGui::StyleColorsDark();
+  ImGuiStyle& st = ImGui::GetStyle();
+  st.WindowRounding = 0.0f;
+  st.FrameRounding = 3.0f;
+  const render::Fonts& f = settings_.presentation ? options_.largeFonts : options_.fonts;
+  if (f.ui) ImGui::GetIO().FontDefault = f.ui;
+  appliedTheme_ = theme;
+  appliedPresentation_ = settings_.presentation;
+  styleApplied_ = true;
+}
+
 
 render::DrawStyle App::drawStyle() const {
   render::DrawStyle s;

@@ -16,7 +16,7 @@
 #include "autosave.h"
 #include "document.h"
 #include "editor.h"
-#include "file_dialog.h"
+#include "panels.h"
 #include "recorder.h"
 #include "replan/generators.h"
 #include "replan/lesson.h"
@@ -130,12 +130,14 @@ class App {
   // Sets (or adds) a letter's cost in the table; the cells drawn with that
   // letter take the new cost (undoable). False + message when refused.
   bool setLetterCost(char letter, int cost);
-  void showTerrainWindow(bool on) { showTerrain_ = on; }
-  bool terrainWindowVisible() const { return showTerrain_; }
+  void showTerrainWindow(bool on) { panels_.showTerrain = on; }
+  bool terrainWindowVisible() const { return panels_.showTerrain; }
   void setBrush(int size);
   // 1 = single planner; 2..4 = compare mode with that many panes.
   void setPaneCount(int n);
   void setPanePlanner(int pane, const std::string& plannerId);
+  // One of a pane's planner parameters (ParamSpec id); a running comparison restarts.
+  void setPaneParam(int pane, const std::string& paramId, double value);
   // The selected pane's next (+1) or previous (-1) planner in the planner
   // menu's order, wrapping, skipping those this grid's connectivity cannot run.
   void cyclePlanner(int direction);
@@ -145,6 +147,7 @@ class App {
   void setTieBreak(TieBreak t);
   void setConnectivity(Connectivity c);
   void newGrid(const GeneratorParams& p);  // undoable; the new map is untitled
+  void clearWalls();                       // undoable; keeps size, start and goal
   // --- files (app_files.cpp) ---------------------------------------------------
   // What the menus and shortcuts do: asks before unsaved changes or another
   // file would be lost.
@@ -156,6 +159,9 @@ class App {
   // Direct actions, no questions (the prompts end in these).
   bool openFile(const std::string& path);  // false + message on failure; a .lesson opens and plays the lesson
   bool saveFile(const std::string& path);
+  // The file dialog's answer for what it was opened for (the request* above).
+  void fileChosen(FileAction action, const std::string& path);
+  void fileDialogCancelled(FileAction action);
   void startRecording(const std::string& dir);
   void stopRecording();
   bool recording() const { return recorder_.active(); }
@@ -183,7 +189,7 @@ class App {
   std::string hoverText(int pane, Point cell) const;
   int selectedPane() const { return selected_; }
   const std::string& message() const { return message_; }
-  bool summaryVisible() const { return showSummary_; }
+  bool summaryVisible() const { return panels_.showSummary; }
   int framesRecorded() const { return recorder_.frames(); }
   // Time the last frame() spent stepping the runs.
   double lastStepMillis() const { return scheduler_.pacer().stepMillis(); }
@@ -197,13 +203,17 @@ class App {
   // The prompts that guard the user's files, and their answers (the buttons call these).
   bool unsavedPromptOpen() const { return unsavedPromptOpen_; }
   void answerUnsaved(UnsavedAnswer a);
+  // What the unsaved prompt waits to do: open pendingPath() (else quit).
+  bool pendingOpen() const { return pending_ == Pending::Open; }
+  const std::string& pendingPath() const { return pendingPath_; }
   bool overwritePromptOpen() const { return !overwriteTarget_.empty(); }
   const std::string& overwriteTarget() const { return overwriteTarget_; }
+  bool overwriteIsRecording() const { return overwriteRecording_; }  // else a map
   void answerOverwrite(bool overwrite);
   // File and system messages of this session, oldest first.
   const std::deque<AppMessage>& messages() const { return messages_; }
-  bool fileDialogOpen() const { return fileDialog_.isOpen(); }
-  bool helpVisible() const { return showHelp_; }
+  bool fileDialogOpen() const { return panels_.fileDialog.isOpen(); }
+  bool helpVisible() const { return panels_.showHelp; }
   // The lesson being played (app_lesson.cpp): nullptr when none is open, or
   // before its runs start. Editing the map keeps it (a replay starts on the
   // edited map); another map, a new grid, other planners or options close it.
@@ -212,7 +222,14 @@ class App {
   // The caption line the last frame drew over the panes.
   const std::string& captionDrawn() const { return lastCaptionDrawn_; }
   // The rows the Help window drew in the last frame (empty when it is closed).
-  const std::vector<HelpRow>& helpDrawn() const { return helpDrawn_; }
+  const std::vector<HelpRow>& helpDrawn() const { return panels_.helpDrawn; }
+  // What the panels keep between frames (panels.h).
+  PanelState& panels() { return panels_; }
+  const PanelState& panels() const { return panels_; }
+  // Pane rectangles and the run summary's strip from the last frame (tests:
+  // the summary never covers a pane).
+  const render::Rect& paneRect(int i) const { return paneView(i).rect; }
+  const render::Rect& summaryRect() const { return panels_.summaryRect; }
 
  private:
   // What the GUI keeps of pane i besides its run (scheduler_.run(i)).
@@ -261,19 +278,15 @@ class App {
   bool finishQuit(bool discard);
   void restoreAutosave();
   bool writeSettingsFile();
-  void drawFilePrompts();
   std::string settingsPath() const;
 
   // app_terrain.cpp
-  void drawTerrainWindow();
   // Every cell whose cost has a letter in doc_.costs takes that letter's cost in `to` (when it has it).
   Grid remapTerrain(const Grid& g, const TerrainCosts& to) const;
 
   // app_view.cpp: the grid window
   void drawGridWindow(const render::Rect& area);
   void handleGridMouse(int paneIndex, const render::Rect& area, bool hovered);
-  void drawTooltip(int pane, Point cell);
-  void drawCompareTable(float width);
 
   // app_lesson.cpp
   bool openLesson(const std::string& path);
@@ -286,29 +299,6 @@ class App {
   void openFileDialogForMap();
   void zoomCentre(float factor);
 
-  // app_panels.cpp
-  void drawMenuBar();
-  void drawControls(const render::Rect& area);
-  void drawPlannerSection();
-  void drawRunSection();
-  void drawEditSection();
-  void drawMetrics();
-  void drawSidePanel(const render::Rect& area);
-  void drawPseudoCode(const RunController& run);
-  void drawLog(const RunController& run);
-  void drawDialogs();
-  void drawHelp();
-  void drawSummary();
-  // The run summary's lines: who did best on each metric, and the panes that did not arrive.
-  std::vector<std::string> summaryLines();
-  // Pane rectangles and the run summary's strip from the last frame (tests:
-  // the summary never covers a pane).
- public:
-  const render::Rect& paneRect(int i) const { return paneView(i).rect; }
-  const render::Rect& summaryRect() const { return summaryRect_; }
-
- private:
-  void drawNewGridDialog();
   void applyStyle();
 
   AppOptions options_;
@@ -321,16 +311,11 @@ class App {
   std::vector<std::unique_ptr<PaneView>> views_;
   render::ViewState view_;
   render::Rect panesArea_;  // where the panes were laid out in the last frame
-  render::Rect summaryRect_;  // the run summary's strip below the panes (empty when hidden)
   int selected_ = 0;
 
   Tool tool_ = Tool::Wall;
   char terrainLetter_ = 'g';
   uint8_t strokeCost_ = 0;         // what the stroke being dragged paints (0 = wall)
-  bool showTerrain_ = false;
-  char newLetter_[2] = {0, 0};     // the terrain window's "add a letter" fields
-  int newLetterCost_ = 2;
-  char costsPathField_[1024] = {};
 
   Drag drag_ = Drag::None;
   int dragPane_ = -1;
@@ -341,24 +326,13 @@ class App {
   int releaseKey_ = 0;
   bool spacePanned_ = false;
 
-  FileDialog fileDialog_;
-  enum class FileAction : uint8_t { None, Open, Save, RecordDir, Costs } fileAction_ = FileAction::None;
+  PanelState panels_;
   Pending pending_ = Pending::None;
   std::string pendingPath_;          // the file to open after the prompt
   bool unsavedPromptOpen_ = false;   // the prompt shows (pending_ may also wait for a Save As)
-  bool openUnsavedPopup_ = false;
   std::string overwriteTarget_;      // a file (or frames folder) the user is asked about
-  FileAction overwriteAction_ = FileAction::None;
-  bool openOverwritePopup_ = false;
-  bool showNewGrid_ = false;
-  bool openNewGridPopup_ = false;
-  GeneratorParams genParams_;
-  bool showHelp_ = false;
-  std::vector<HelpRow> helpDrawn_;
-  bool showSummary_ = false;
-  bool summaryShownForRun_ = false;
+  bool overwriteRecording_ = false;  // the target is a recording's folder or video, else a map
   bool offerAutosave_ = false;
-  bool openAutosavePopup_ = false;
   bool quitRequested_ = false;
   bool persisted_ = false;                // quitting wrote settings and autosave (or discarded it)
   bool settingsFailureShown_ = false;     // a second Quit goes ahead without the settings

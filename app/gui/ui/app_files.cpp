@@ -1,9 +1,7 @@
-// Everything that touches the user's files: opening and saving maps with the
-// prompts that keep unsaved changes and other files from being lost, the
-// autosave's restore offer (autosave.h writes and reads its files), the
-// settings file, and quitting.
-#include <imgui.h>
-
+// Everything that touches the user's files: opening and saving maps, what the
+// prompts that keep unsaved changes and other files from being lost decide
+// (panel_prompts.cpp draws them), the autosave's restore offer (autosave.h
+// writes and reads its files), the settings file, and quitting.
 #include <filesystem>
 #include <utility>
 
@@ -15,9 +13,6 @@ namespace fs = std::filesystem;
 namespace replan::ui {
 
 namespace {
-
-constexpr const char* kUnsavedPopup = "Unsaved changes";
-constexpr const char* kOverwritePopup = "Overwrite?";
 
 bool pathExists(const std::string& p) {
   std::error_code ec;
@@ -104,16 +99,15 @@ void App::saveAs() {
     const fs::path folder = settings_.recentFiles.empty() ? fs::path() : fs::path(settings_.recentFiles.front()).parent_path();
     start = (folder / "untitled.map").string();
   }
-  fileAction_ = FileAction::Save;
-  fileDialog_.open(FileDialog::Mode::Save, "Save map as", start);
+  panels_.chooseFile(FileAction::Save, FileDialog::Mode::Save, "Save map as", start);
 }
 
 void App::requestSave(const std::string& path) {
   if (!samePath(path, doc_.path) &&
       (pathExists(path) || pathExists(sidecarPath(path)) || (doc_.hasTerrain() && pathExists(costsSidecarPath(path))))) {
     overwriteTarget_ = path;
-    overwriteAction_ = FileAction::Save;
-    openOverwritePopup_ = true;
+    overwriteRecording_ = false;
+    panels_.openOverwritePopup = true;
     return;
   }
   if (saveFile(path)) continuePending();
@@ -123,8 +117,8 @@ void App::requestSave(const std::string& path) {
 void App::requestRecording(const std::string& dir) {
   if (Recorder::wouldOverwrite(dir)) {
     overwriteTarget_ = dir;
-    overwriteAction_ = FileAction::RecordDir;
-    openOverwritePopup_ = true;
+    overwriteRecording_ = true;
+    panels_.openOverwritePopup = true;
     return;
   }
   startRecording(dir);
@@ -133,13 +127,13 @@ void App::requestRecording(const std::string& dir) {
 void App::answerOverwrite(bool overwrite) {
   if (overwriteTarget_.empty()) return;
   const std::string target = std::exchange(overwriteTarget_, std::string());
-  const FileAction action = std::exchange(overwriteAction_, FileAction::None);
+  const bool recording = std::exchange(overwriteRecording_, false);
   if (!overwrite) {
     setMessage(target + " was left as it is");
     dropPending("the map was not saved");
     return;
   }
-  if (action == FileAction::RecordDir) {
+  if (recording) {
     startRecording(target);
   } else if (saveFile(target)) {
     continuePending();
@@ -154,7 +148,7 @@ void App::askUnsaved(Pending what, const std::string& path) {
   pending_ = what;
   pendingPath_ = path;
   unsavedPromptOpen_ = true;
-  openUnsavedPopup_ = true;
+  panels_.openUnsavedPopup = true;
 }
 
 void App::answerUnsaved(UnsavedAnswer a) {
@@ -273,68 +267,21 @@ void App::restoreAutosave() {
   inform("restored the unsaved map of the last session" + (original.empty() ? "" : " (" + original + ")"));
 }
 
-// --- the dialogs -------------------------------------------------------------------------
+// --- the file dialog's answer --------------------------------------------------------
 
-void App::drawFilePrompts() {
-  if (auto chosen = fileDialog_.draw()) {
-    switch (std::exchange(fileAction_, FileAction::None)) {
-      case FileAction::Open: requestOpen(*chosen); break;
-      case FileAction::Save: requestSave(*chosen); break;
-      case FileAction::RecordDir: requestRecording(*chosen); break;
-      case FileAction::Costs: loadCostsFile(*chosen); break;
-      case FileAction::None: break;
-    }
-  } else if (fileAction_ != FileAction::None && !fileDialog_.isOpen()) {
-    // Closed without a choice; a Save As that a quit or open waited for cancels it.
-    if (fileAction_ == FileAction::Save && !unsavedPromptOpen_) dropPending("the map was not saved");
-    fileAction_ = FileAction::None;
+void App::fileChosen(FileAction action, const std::string& path) {
+  switch (action) {
+    case FileAction::Open: requestOpen(path); break;
+    case FileAction::Save: requestSave(path); break;
+    case FileAction::RecordDir: requestRecording(path); break;
+    case FileAction::Costs: loadCostsFile(path); break;
+    case FileAction::None: break;
   }
+}
 
-  const bool escape = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
-  if (openUnsavedPopup_) {
-    ImGui::OpenPopup(kUnsavedPopup);
-    openUnsavedPopup_ = false;
-  }
-  if (ImGui::BeginPopupModal(kUnsavedPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("%s has unsaved changes.", doc_.displayName().c_str());
-    if (pending_ == Pending::Open)
-      ImGui::Text("Save them before opening %s?", fs::path(pendingPath_).filename().string().c_str());
-    else
-      ImGui::TextUnformatted("Save them before quitting?");
-    if (ImGui::Button("Save") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) answerUnsaved(UnsavedAnswer::Save);
-    ImGui::SameLine();
-    if (ImGui::Button("Discard")) answerUnsaved(UnsavedAnswer::Discard);
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel") || escape) answerUnsaved(UnsavedAnswer::Cancel);
-    if (!unsavedPromptOpen_) ImGui::CloseCurrentPopup();  // answered, also through answerUnsaved()
-    ImGui::EndPopup();
-  } else if (unsavedPromptOpen_) {
-    answerUnsaved(UnsavedAnswer::Cancel);  // closed some other way: nothing is lost
-  }
-
-  if (openOverwritePopup_) {
-    ImGui::OpenPopup(kOverwritePopup);
-    openOverwritePopup_ = false;
-  }
-  if (ImGui::BeginPopupModal(kOverwritePopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    if (overwriteAction_ == FileAction::RecordDir && Recorder::isVideoFile(overwriteTarget_)) {
-      ImGui::Text("%s already exists.", overwriteTarget_.c_str());
-      ImGui::TextUnformatted("Replace it with a new recording (when the recording stops)?");
-    } else if (overwriteAction_ == FileAction::RecordDir) {
-      ImGui::Text("%s already holds %d recorded frames.", overwriteTarget_.c_str(), Recorder::framesIn(overwriteTarget_));
-      ImGui::TextUnformatted("Record over them (from frame_00000.png on)?");
-    } else {
-      ImGui::Text("%s already exists.", overwriteTarget_.c_str());
-      ImGui::TextUnformatted("Replace it (and its start/goal sidecar) with this map?");
-    }
-    if (ImGui::Button("Overwrite")) answerOverwrite(true);
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel") || escape) answerOverwrite(false);
-    if (overwriteTarget_.empty()) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  } else if (!overwriteTarget_.empty()) {
-    answerOverwrite(false);
-  }
+void App::fileDialogCancelled(FileAction action) {
+  // A Save As that a quit or open waited for cancels it.
+  if (action == FileAction::Save && !unsavedPromptOpen_) dropPending("the map was not saved");
 }
 
 }  // namespace replan::ui

@@ -97,7 +97,7 @@ void App::runCommand(Command c) {
     }
     case Command::Undo: undo(); break;
     case Command::Redo: redo(); break;
-    case Command::NewGrid: openNewGridPopup_ = true; break;
+    case Command::NewGrid: panels_.openNewGridPopup = true; break;
     case Command::Open: openFileDialogForMap(); break;
     case Command::Save: save(); break;
     case Command::SaveAs: saveAs(); break;
@@ -115,19 +115,18 @@ void App::runCommand(Command c) {
     case Command::Presentation: setPresentation(!settings_.presentation); break;
     case Command::ToggleControls: settings_.showControls = !settings_.showControls; break;
     case Command::ToggleAlgorithm: settings_.showAlgorithm = !settings_.showAlgorithm; break;
-    case Command::Help: showHelp_ = !showHelp_; break;
+    case Command::Help: panels_.showHelp = !panels_.showHelp; break;
     case Command::Screenshot: screenshot(); break;
     case Command::Cancel:  // what is open closes first; only then does Esc stop a recording
-      if (showHelp_) showHelp_ = false;
-      else if (showSummary_) showSummary_ = false;
+      if (panels_.showHelp) panels_.showHelp = false;
+      else if (panels_.showSummary) panels_.showSummary = false;
       else if (recorder_.active()) stopRecording();
       break;
   }
 }
 
 void App::openFileDialogForMap() {
-  fileAction_ = FileAction::Open;
-  fileDialog_.open(FileDialog::Mode::Open, "Open map", doc_.path, ".map", {".lesson"});
+  panels_.chooseFile(FileAction::Open, FileDialog::Mode::Open, "Open map", doc_.path, ".map", {".lesson"});
 }
 
 void App::zoomCentre(float factor) {

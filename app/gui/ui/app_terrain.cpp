@@ -1,7 +1,5 @@
-// Weighted terrain in the GUI: the costs table (File > Terrain costs...),
-// loading a costs file for the current map, and changing a letter's cost.
-#include <imgui.h>
-
+// Weighted terrain in the GUI: loading a costs file for the current map, and
+// changing a letter's cost (panel_terrain.cpp draws the costs table).
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -91,65 +89,6 @@ bool App::setLetterCost(char letter, int cost) {
   setMessage(std::string("terrain '") + letter + "' costs " + std::to_string(cost) +
              (refused ? " (the start and goal keep their cost)" : ""));
   return true;
-}
-
-void App::drawTerrainWindow() {
-  if (!showTerrain_) return;
-  ImGui::SetNextWindowSize(ImVec2(360, 420), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Terrain costs", &showTerrain_)) {
-    ImGui::End();
-    return;
-  }
-  ImGui::TextWrapped("Costs file: %s", doc_.costsPath.empty()
-                                          ? (doc_.path.empty() ? "none yet (saved next to the map as <map>.costs)"
-                                                               : ("none yet (saved as " + costsSidecarPath(doc_.displayName()) + ")").c_str())
-                                          : doc_.costsPath.c_str());
-  if (ImGui::Button("Load costs file...")) {
-    fileAction_ = FileAction::Costs;
-    fileDialog_.open(FileDialog::Mode::Open, "Load terrain costs",
-                     doc_.costsPath.empty() ? (doc_.path.empty() ? std::string() : costsSidecarPath(doc_.path))
-                                            : doc_.costsPath);
-  }
-  ImGui::TextDisabled("One 'LETTER COST' line per map letter, 1..255, 0 = blocked.");
-
-  // How many cells of each cost the grid has, for the table.
-  std::array<int, 256> count{};
-  for (uint8_t k : doc_.grid.costs()) ++count[k];
-  if (ImGui::BeginTable("costs", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
-    for (const char* h : {"Letter", "Cost", "Cells", "Brush"}) ImGui::TableSetupColumn(h);
-    ImGui::TableHeadersRow();
-    const std::string letters = doc_.costs.letters();  // a copy: editing a cost may add nothing, but stays safe
-    for (size_t i = 0; i < letters.size(); ++i) {
-      const char l = letters[i];
-      const int cost = doc_.costs.costOf(l);
-      ImGui::PushID(static_cast<int>(i));
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::Text("%c", l);
-      ImGui::TableNextColumn();
-      int edited = cost;
-      ImGui::SetNextItemWidth(-1);
-      if (ImGui::InputInt("##cost", &edited, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue))
-        setLetterCost(l, std::clamp(edited, 0, 255));
-      ImGui::TableNextColumn();
-      const bool first = doc_.costs.letterFor(cost) == l;  // the cells of that cost are drawn with this letter
-      ImGui::Text("%d", first ? count[static_cast<size_t>(cost)] : 0);
-      ImGui::TableNextColumn();
-      if (cost > 0 && ImGui::Selectable("paint", tool_ == Tool::Terrain && terrainLetter_ == l)) setTerrainLetter(l);
-      ImGui::PopID();
-    }
-    ImGui::EndTable();
-  }
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 2.0f);
-  ImGui::InputText("##newletter", newLetter_, sizeof newLetter_);
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
-  ImGui::InputInt("##newcost", &newLetterCost_);
-  newLetterCost_ = std::clamp(newLetterCost_, 0, 255);
-  ImGui::SameLine();
-  if (ImGui::Button("Add / set letter") && newLetter_[0]) setLetterCost(newLetter_[0], newLetterCost_);
-  ImGui::TextDisabled("Saving the map writes the .map and its costs file together.");
-  ImGui::End();
 }
 
 }  // namespace replan::ui

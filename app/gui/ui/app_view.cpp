@@ -7,13 +7,10 @@
 #include <cstdio>
 
 #include "app.h"
+#include "panels.h"
 #include "replan/render/scene.h"
 
 namespace replan::ui {
-
-namespace {
-std::string fmt(double v) { return render::formatValue(v); }
-}  // namespace
 
 void App::frame() {
   const auto t0 = std::chrono::steady_clock::now();
@@ -24,18 +21,20 @@ void App::frame() {
   scheduler_.pacer().frameStarted();
   scheduler_.tick(io.DeltaTime, speed());
 
-  drawMenuBar();
+  drawMenuBar(*this);
   const float top = ImGui::GetFrameHeight();
   const float w = io.DisplaySize.x, h = io.DisplaySize.y;
   const float scale = settings_.presentation ? 1.35f : 1.0f;
   const float left = settings_.showControls ? std::min(330.0f * scale, w * 0.32f) : 0.0f;
   const float right = settings_.showAlgorithm ? std::min(390.0f * scale, w * 0.30f) : 0.0f;
-  if (settings_.showControls) drawControls({{0, top}, {left, h}});
-  if (settings_.showAlgorithm) drawSidePanel({{w - right, top}, {w, h}});
+  if (settings_.showControls) drawControls(*this, {{0, top}, {left, h}});
+  if (settings_.showAlgorithm) drawSidePanel(*this, {{w - right, top}, {w, h}});
   drawGridWindow({{left, top}, {w - right, h}});
-  drawDialogs();
-  drawHelp();
-  drawSummary();
+  drawFilePrompts(*this);
+  drawTerrainWindow(*this);
+  drawNewGridDialog(*this);
+  drawHelp(*this);
+  drawSummary(*this);
   const double frameMillis = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   scheduler_.pacer().frameEnded(frameMillis);
 
@@ -61,14 +60,14 @@ void App::drawGridWindow(const render::Rect& area) {
   const float statusH = ImGui::GetTextLineHeightWithSpacing() + 4.0f;
   const float tableH = paneCount() > 1 ? ImGui::GetTextLineHeightWithSpacing() * (paneCount() + 1.6f) + 8.0f : 0.0f;
   // A finished comparison opens the run summary once, in a strip of its own.
-  if (paneCount() > 1 && anyActive() && allDone() && !summaryShownForRun_) {
-    showSummary_ = true;
-    summaryShownForRun_ = true;
+  if (paneCount() > 1 && anyActive() && allDone() && !panels_.summaryShownForRun) {
+    panels_.showSummary = true;
+    panels_.summaryShownForRun = true;
   }
   const ImGuiStyle& gs = ImGui::GetStyle();
   const float summaryH =
-      showSummary_ ? ImGui::GetFrameHeight() + gs.WindowPadding.y * 2.0f +
-                         ImGui::GetTextLineHeightWithSpacing() * static_cast<float>(std::max<size_t>(1, summaryLines().size()))
+      panels_.showSummary ? ImGui::GetFrameHeight() + gs.WindowPadding.y * 2.0f +
+                         ImGui::GetTextLineHeightWithSpacing() * static_cast<float>(std::max<size_t>(1, summaryLines(*this).size()))
                    : 0.0f;
   render::LegendKeys legendKeys;
   for (int i = 0; i < paneCount(); ++i)  // the selected planners, also before a run starts
@@ -106,7 +105,7 @@ void App::drawGridWindow(const render::Rect& area) {
     ImGui::PopID();
     handleGridMouse(i, p.gridArea, hovered);
     if (hovered && drag_ == Drag::None)
-      if (auto cell = p.xf.screenToCell(ImGui::GetIO().MousePos)) drawTooltip(i, *cell);
+      if (auto cell = p.xf.screenToCell(ImGui::GetIO().MousePos)) drawCellTooltip(*this, i, *cell);
   }
 
   float y = panesArea.max.y + pad;
@@ -114,10 +113,10 @@ void App::drawGridWindow(const render::Rect& area) {
   y += legendH + pad;
   if (paneCount() > 1) {
     ImGui::SetCursorScreenPos(ImVec2(area.min.x + pad, y));
-    drawCompareTable(area.width() - 2 * pad);
+    drawCompareTable(*this, area.width() - 2 * pad);
     y += tableH;
   }
-  summaryRect_ = showSummary_ ? render::Rect{{area.min.x + pad, y}, {area.max.x - pad, y + summaryH}} : render::Rect{};
+  panels_.summaryRect = panels_.showSummary ? render::Rect{{area.min.x + pad, y}, {area.max.x - pad, y + summaryH}} : render::Rect{};
   ImGui::SetCursorScreenPos(ImVec2(area.min.x + pad, area.max.y - statusH + 2.0f));
   const ImVec4 text = ImGui::ColorConvertU32ToFloat4(style.theme.text);
   std::string status = doc_.displayName() + (doc_.dirty ? "*" : "") + "  " + std::to_string(doc_.grid.width()) + "x" +
@@ -229,67 +228,6 @@ std::string App::hoverText(int pane, Point cell) const {
   if (cell == (nav ? nav->goal() : doc_.goal)) what += ", goal";
   if (nav && cell == nav->agent()) what += ", agent";
   return "(" + std::to_string(cell.x) + "," + std::to_string(cell.y) + ")  " + what;
-}
-
-void App::drawTooltip(int i, Point cell) {
-  ImGui::BeginTooltip();
-  const Cell c = doc_.grid.index(cell);
-  ImGui::TextUnformatted(hoverText(i, cell).c_str());
-  const Planner* planner = pane(i).planner();
-  if (planner && planner->status() != Status::Idle) {
-    const CellView v = planner->cellView(c);
-    std::string values;
-    for (const CellField& f : cellFieldsOf(*planner))
-      values += (values.empty() ? "" : "   ") + f.label + " = " + fmt(cellValue(v, f.value));
-    ImGui::TextUnformatted(values.c_str());
-    if (planner->hasRhs()) {
-      if (v.flags & kOpen) ImGui::Text("key = [%s; %s]", fmt(v.key.k1).c_str(), fmt(v.key.k2).c_str());
-      else ImGui::TextDisabled("key: not in the queue");
-    }
-    const std::string flags = render::describeFlags(*planner, v.flags);
-    if (!flags.empty()) ImGui::TextDisabled("%s", flags.c_str());
-  }
-  ImGui::EndTooltip();
-}
-
-void App::drawCompareTable(float width) {
-  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
-  if (!ImGui::BeginTable("compare", 7, flags, ImVec2(width, 0))) return;
-  for (const char* h : {"Planner", "Status", "Expansions", "Searches", "Moves", "Trajectory cost", "Planning ms"})
-    ImGui::TableSetupColumn(h);
-  ImGui::TableHeadersRow();
-  // The best value of each of the paper's metrics among the panes that reached the goal.
-  double bestExp = kInf, bestCost = kInf, bestMs = kInf;
-  for (int i = 0; i < paneCount(); ++i) {
-    const NavigationResult r = pane(i).result();
-    if (!r.reached) continue;
-    bestExp = std::min(bestExp, static_cast<double>(r.expanded));
-    bestCost = std::min(bestCost, r.cost);
-    bestMs = std::min(bestMs, r.planningMillis);
-  }
-  const ImVec4 best(0.35f, 0.85f, 0.45f, 1.0f);
-  for (int i = 0; i < paneCount(); ++i) {
-    const RunController& run = pane(i);
-    const NavigationResult r = run.result();
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted(run.displayName().c_str());
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted(run.statusText().c_str());
-    auto cell = [&](const std::string& text, bool isBest) {
-      ImGui::TableNextColumn();
-      if (isBest) ImGui::TextColored(best, "%s", text.c_str());
-      else ImGui::TextUnformatted(text.c_str());
-    };
-    cell(std::to_string(r.expanded), r.reached && static_cast<double>(r.expanded) == bestExp);
-    cell(std::to_string(r.searches), false);
-    cell(std::to_string(r.moves), false);
-    cell(fmt(r.cost), r.reached && r.cost == bestCost);
-    char ms[32];
-    std::snprintf(ms, sizeof ms, "%.2f", r.planningMillis);
-    cell(ms, r.reached && r.planningMillis == bestMs);
-  }
-  ImGui::EndTable();
 }
 
 }  // namespace replan::ui

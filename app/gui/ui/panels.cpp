@@ -1,5 +1,5 @@
 // Menus, the controls panel (planner, run, edit, metrics), the side panel
-// (pseudo-code, narration), and the dialogs.
+// (pseudo-code, narration), the New grid dialog, help and the run summary.
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+
+#include "panels.h"
 
 #include "app.h"
 #include "replan/pseudo_code.h"
@@ -79,48 +81,33 @@ void helpMarker(const char* text) {
 
 }  // namespace
 
-void App::applyStyle() {
-  const bool light = settings_.theme == "light";
-  const std::string theme = light ? "light" : "dark";
-  if (styleApplied_ && appliedTheme_ == theme && appliedPresentation_ == settings_.presentation) return;
-  if (light) ImGui::StyleColorsLight();
-  else ImGui::StyleColorsDark();
-  ImGuiStyle& st = ImGui::GetStyle();
-  st.WindowRounding = 0.0f;
-  st.FrameRounding = 3.0f;
-  const render::Fonts& f = settings_.presentation ? options_.largeFonts : options_.fonts;
-  if (f.ui) ImGui::GetIO().FontDefault = f.ui;
-  appliedTheme_ = theme;
-  appliedPresentation_ = settings_.presentation;
-  styleApplied_ = true;
-}
-
-void App::drawMenuBar() {
+void drawMenuBar(App& app) {
+  PanelState& ui = app.panels();
+  const Document& doc = app.document();
   if (!ImGui::BeginMainMenuBar()) return;
   // A menu item and its key run the same command; the key column comes from the key table.
   auto item = [&](const char* label, Command c, bool selected = false, bool enabled = true) {
-    if (ImGui::MenuItem(label, shortcutText(c), selected, enabled)) runCommand(c);
+    if (ImGui::MenuItem(label, shortcutText(c), selected, enabled)) app.runCommand(c);
   };
   if (ImGui::BeginMenu("File")) {
     item("New grid...", Command::NewGrid);
     item("Open...", Command::Open);
-    if (ImGui::BeginMenu("Open recent", !settings_.recentFiles.empty())) {
+    if (ImGui::BeginMenu("Open recent", !app.settings().recentFiles.empty())) {
       std::string chosen;
-      for (const std::string& f : settings_.recentFiles)
+      for (const std::string& f : app.settings().recentFiles)
         if (ImGui::MenuItem(f.c_str())) chosen = f;
       ImGui::EndMenu();
-      if (!chosen.empty()) requestOpen(chosen);
+      if (!chosen.empty()) app.requestOpen(chosen);
     }
     item("Save", Command::Save);
     item("Save as...", Command::SaveAs);
-    if (ImGui::MenuItem("Terrain costs...", nullptr, showTerrain_)) showTerrain_ = !showTerrain_;
+    if (ImGui::MenuItem("Terrain costs...", nullptr, ui.showTerrain)) ui.showTerrain = !ui.showTerrain;
     ImGui::Separator();
-    if (ImGui::MenuItem(recorder_.active() ? "Stop recording" : "Record...",
-                        recorder_.active() ? shortcutText(Command::Cancel) : nullptr)) {
-      if (recorder_.active()) stopRecording();
+    if (ImGui::MenuItem(app.recording() ? "Stop recording" : "Record...",
+                        app.recording() ? shortcutText(Command::Cancel) : nullptr)) {
+      if (app.recording()) app.stopRecording();
       else {
-        fileAction_ = FileAction::RecordDir;
-        fileDialog_.open(FileDialog::Mode::Folder, kRecordDialogTitle, settings_.recordDir);
+        ui.chooseFile(FileAction::RecordDir, FileDialog::Mode::Folder, kRecordDialogTitle, app.settings().recordDir);
       }
     }
     item("Screenshot", Command::Screenshot);
@@ -129,67 +116,55 @@ void App::drawMenuBar() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    item("Undo", Command::Undo, false, doc_.history.canUndo());
-    item("Redo", Command::Redo, false, doc_.history.canRedo());
+    item("Undo", Command::Undo, false, doc.history.canUndo());
+    item("Redo", Command::Redo, false, doc.history.canRedo());
     ImGui::Separator();
-    item("Wall tool", Command::WallTool, tool_ == Tool::Wall);
-    item("Erase tool", Command::EraseTool, tool_ == Tool::Erase);
-    item("Terrain brush", Command::TerrainTool, tool_ == Tool::Terrain);
-    item("Smaller brush", Command::SmallerBrush, false, settings_.brush > 1);
-    item("Larger brush", Command::LargerBrush, false, settings_.brush < 15);
-    if (ImGui::MenuItem("Clear all walls")) {
-      Grid g(doc_.grid.width(), doc_.grid.height(), doc_.grid.connectivity());
-      replaceGrid(std::move(g), doc_.start, doc_.goal, "clear");
-    }
+    item("Wall tool", Command::WallTool, app.tool() == Tool::Wall);
+    item("Erase tool", Command::EraseTool, app.tool() == Tool::Erase);
+    item("Terrain brush", Command::TerrainTool, app.tool() == Tool::Terrain);
+    item("Smaller brush", Command::SmallerBrush, false, app.settings().brush > 1);
+    item("Larger brush", Command::LargerBrush, false, app.settings().brush < 15);
+    if (ImGui::MenuItem("Clear all walls")) app.clearWalls();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Run")) {
-    item(playing() ? "Pause" : "Play", Command::PlayPause);
+    item(app.playing() ? "Pause" : "Play", Command::PlayPause);
     item("Step expansion", Command::StepExpansion);
     item("Step move", Command::StepMove);
     item("Run to end", Command::RunToEnd);
     item("Reset", Command::Reset);
     ImGui::Separator();
-    item("Faster", Command::Faster, false, speed() < kMaxSpeed);
-    item("Slower", Command::Slower, false, speed() > kMinSpeed);
+    item("Faster", Command::Faster, false, app.speed() < App::kMaxSpeed);
+    item("Slower", Command::Slower, false, app.speed() > App::kMinSpeed);
     ImGui::Separator();
     item("Next planner", Command::NextPlanner);
     item("Previous planner", Command::PreviousPlanner);
-    item("Known world", Command::ToggleWorld, pane(0).config().knownWorld);
+    item("Known world", Command::ToggleWorld, app.pane(0).config().knownWorld);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
     item("Fit to window", Command::Fit);
     item("Zoom in", Command::ZoomIn);
     item("Zoom out", Command::ZoomOut);
-    ImGui::MenuItem("Cell numbers", nullptr, &settings_.showNumbers);
-    item("Light theme", Command::Theme, settings_.theme == "light");
-    item("Presentation mode", Command::Presentation, settings_.presentation);
-    item("Controls panel", Command::ToggleControls, settings_.showControls);
-    item("Algorithm panel", Command::ToggleAlgorithm, settings_.showAlgorithm);
+    ImGui::MenuItem("Cell numbers", nullptr, &app.settings().showNumbers);
+    item("Light theme", Command::Theme, app.settings().theme == "light");
+    item("Presentation mode", Command::Presentation, app.settings().presentation);
+    item("Controls panel", Command::ToggleControls, app.settings().showControls);
+    item("Algorithm panel", Command::ToggleAlgorithm, app.settings().showAlgorithm);
     ImGui::Separator();
-    if (ImGui::MenuItem("Single planner", shortcutText(Command::Compare), paneCount() == 1)) setPaneCount(1);
+    if (ImGui::MenuItem("Single planner", shortcutText(Command::Compare), app.paneCount() == 1)) app.setPaneCount(1);
     for (int n = 2; n <= 4; ++n) {
       const std::string label = "Compare " + std::to_string(n) + " planners";
-      if (ImGui::MenuItem(label.c_str(), n == 2 ? shortcutText(Command::Compare) : nullptr, paneCount() == n))
-        setPaneCount(n);
+      if (ImGui::MenuItem(label.c_str(), n == 2 ? shortcutText(Command::Compare) : nullptr, app.paneCount() == n))
+        app.setPaneCount(n);
     }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
-    item("Shortcuts", Command::Help, showHelp_);
+    item("Shortcuts", Command::Help, ui.showHelp);
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
-}
-
-void App::drawControls(const render::Rect& area) {
-  fixedWindow("Controls", area);
-  if (ImGui::CollapsingHeader("Planner", ImGuiTreeNodeFlags_DefaultOpen)) drawPlannerSection();
-  if (ImGui::CollapsingHeader("Run", ImGuiTreeNodeFlags_DefaultOpen)) drawRunSection();
-  if (ImGui::CollapsingHeader("Edit", ImGuiTreeNodeFlags_DefaultOpen)) drawEditSection();
-  if (ImGui::CollapsingHeader("Metrics", ImGuiTreeNodeFlags_DefaultOpen)) drawMetrics();
-  ImGui::End();
 }
 
 std::vector<const PlannerInfo*> plannersInMenuOrder() {
@@ -200,15 +175,16 @@ std::vector<const PlannerInfo*> plannersInMenuOrder() {
   return order;
 }
 
-void App::drawPlannerSection() {
-  for (int i = 0; i < paneCount(); ++i) {
+static void drawPlannerSection(App& app) {
+  const Document& doc = app.document();
+  for (int i = 0; i < app.paneCount(); ++i) {
     ImGui::PushID(i);
-    RunController& run = pane(i);
-    const std::string label = paneCount() == 1 ? "Planner" : "Pane " + std::to_string(i + 1);
-    const bool terrain = !doc_.grid.unitCosts();
+    RunController& run = app.pane(i);
+    const std::string label = app.paneCount() == 1 ? "Planner" : "Pane " + std::to_string(i + 1);
+    const bool terrain = !doc.grid.unitCosts();
     const bool comboOpen = ImGui::BeginCombo(label.c_str(), run.displayName().c_str());
     if (!comboOpen && ImGui::IsItemHovered())
-      if (const PlannerInfo* info = run.info()) plannerTooltip(*info, doc_.grid.connectivity(), terrain);
+      if (const PlannerInfo* info = run.info()) plannerTooltip(*info, doc.grid.connectivity(), terrain);
     if (comboOpen) {
       // Grouped by kind (PageUp / PageDown go through the same order).
       std::optional<PlannerKind> group;
@@ -218,12 +194,12 @@ void App::drawPlannerSection() {
           ImGui::TextDisabled(info->kind == PlannerKind::Static ? "classic" : "dynamic (the paper)");
         }
         // A planner that cannot run on this grid is shown, disabled, with the reason.
-        const bool usable = info->supports(doc_.grid.connectivity());
+        const bool usable = info->supports(doc.grid.connectivity());
         if (ImGui::Selectable(info->name.c_str(), info->id == run.config().plannerId,
                               usable ? ImGuiSelectableFlags_None : ImGuiSelectableFlags_Disabled))
-          setPanePlanner(i, info->id);
+          app.setPanePlanner(i, info->id);
         if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-          plannerTooltip(*info, doc_.grid.connectivity(), terrain);
+          plannerTooltip(*info, doc.grid.connectivity(), terrain);
       }
       ImGui::EndCombo();
     }
@@ -252,123 +228,121 @@ void App::drawPlannerSection() {
           }
         }
         helpMarker(spec.help.c_str());
-        if (changed) {
-          const bool wasActive = anyActive();
-          run.setConfig(c);
-          if (wasActive) resetRun();
-        }
+        if (changed) app.setPaneParam(i, spec.id, c.param(spec));
       }
     ImGui::PopID();
   }
-  if (paneCount() == 1 && ImGui::Button("Compare planners...")) setPaneCount(2);
-  else if (paneCount() > 1) {
-    int n = paneCount();
-    if (ImGui::SliderInt("Panes", &n, 1, 4)) setPaneCount(n);
+  if (app.paneCount() == 1 && ImGui::Button("Compare planners...")) app.setPaneCount(2);
+  else if (app.paneCount() > 1) {
+    int n = app.paneCount();
+    if (ImGui::SliderInt("Panes", &n, 1, 4)) app.setPaneCount(n);
   }
 
   ImGui::Separator();
-  const RunConfig& c = pane(0).config();
+  const RunConfig& c = app.pane(0).config();
   if (ImGui::BeginCombo("Heuristic", heuristicLabel(c.heuristic))) {
-    if (ImGui::Selectable("default (tightest admissible)", !c.heuristic)) setHeuristic(std::nullopt);
+    if (ImGui::Selectable("default (tightest admissible)", !c.heuristic)) app.setHeuristic(std::nullopt);
     for (Heuristic h : {Heuristic::Manhattan, Heuristic::Octile, Heuristic::Euclidean, Heuristic::Chebyshev,
                         Heuristic::Zero}) {
       std::string name(heuristicName(h));
-      if (!isAdmissible(h, doc_.grid.connectivity())) name += " (inadmissible here)";
-      if (ImGui::Selectable(name.c_str(), c.heuristic == h)) setHeuristic(h);
+      if (!isAdmissible(h, doc.grid.connectivity())) name += " (inadmissible here)";
+      if (ImGui::Selectable(name.c_str(), c.heuristic == h)) app.setHeuristic(h);
     }
     ImGui::EndCombo();
   }
   int tie = c.tieBreak == TieBreak::LargerG ? 0 : 1;
   if (ImGui::Combo("Tie-break", &tie, "larger g first\0smaller g first\0"))
-    setTieBreak(tie == 0 ? TieBreak::LargerG : TieBreak::SmallerG);
-  int conn = doc_.grid.connectivity() == Connectivity::Four ? 0 : 1;
+    app.setTieBreak(tie == 0 ? TieBreak::LargerG : TieBreak::SmallerG);
+  int conn = doc.grid.connectivity() == Connectivity::Four ? 0 : 1;
   ImGui::TextUnformatted("Moves");
   ImGui::SameLine();
-  if (ImGui::RadioButton("4", &conn, 0)) setConnectivity(Connectivity::Four);
+  if (ImGui::RadioButton("4", &conn, 0)) app.setConnectivity(Connectivity::Four);
   ImGui::SameLine();
-  if (ImGui::RadioButton("8 (no corner cutting)", &conn, 1)) setConnectivity(Connectivity::Eight);
+  if (ImGui::RadioButton("8 (no corner cutting)", &conn, 1)) app.setConnectivity(Connectivity::Eight);
   int known = c.knownWorld ? 0 : 1;
   ImGui::TextUnformatted("World");
   ImGui::SameLine();
-  if (ImGui::RadioButton("known", &known, 0)) setKnownWorld(true);
+  if (ImGui::RadioButton("known", &known, 0)) app.setKnownWorld(true);
   ImGui::SameLine();
-  if (ImGui::RadioButton("unknown", &known, 1)) setKnownWorld(false);
+  if (ImGui::RadioButton("unknown", &known, 1)) app.setKnownWorld(false);
   helpMarker("Known: the agent knows the true world; painting tells the planner at once.\n"
              "Unknown: the agent assumes unknown cells are free and senses the cells within the sensor radius "
              "after every move; painting changes the true world and the agent notices when it senses it.");
   if (!c.knownWorld) {
     int r = c.sensorRadius;
-    if (ImGui::SliderInt("Sensor radius", &r, 1, 10)) setSensorRadius(r);
+    if (ImGui::SliderInt("Sensor radius", &r, 1, 10)) app.setSensorRadius(r);
   }
 }
 
-void App::drawRunSection() {
+static void drawRunSection(App& app) {
+  PanelState& ui = app.panels();
   const float bw = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
-  if (ImGui::Button(playing() ? "Pause" : "Play", ImVec2(bw, 0))) togglePlay();
+  if (ImGui::Button(app.playing() ? "Pause" : "Play", ImVec2(bw, 0))) app.togglePlay();
   ImGui::SameLine();
-  if (ImGui::Button("Step", ImVec2(bw, 0))) stepOnce(Granularity::Expansion);
+  if (ImGui::Button("Step", ImVec2(bw, 0))) app.stepOnce(Granularity::Expansion);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("one expansion (N or Right)");
   ImGui::SameLine();
-  if (ImGui::Button("Step move", ImVec2(bw, 0))) stepOnce(Granularity::Move);
-  if (ImGui::Button("Run to end", ImVec2(bw, 0))) runToEnd();
+  if (ImGui::Button("Step move", ImVec2(bw, 0))) app.stepOnce(Granularity::Move);
+  if (ImGui::Button("Run to end", ImVec2(bw, 0))) app.runToEnd();
   ImGui::SameLine();
-  if (ImGui::Button("Reset", ImVec2(bw, 0))) resetRun();
+  if (ImGui::Button("Reset", ImVec2(bw, 0))) app.resetRun();
   ImGui::SameLine();
-  if (ImGui::Button(recorder_.active() ? "Stop rec" : "Record", ImVec2(bw, 0))) {
-    if (recorder_.active()) stopRecording();
+  if (ImGui::Button(app.recording() ? "Stop rec" : "Record", ImVec2(bw, 0))) {
+    if (app.recording()) app.stopRecording();
     else {
-      fileAction_ = FileAction::RecordDir;
-      fileDialog_.open(FileDialog::Mode::Folder, kRecordDialogTitle, settings_.recordDir);
+      ui.chooseFile(FileAction::RecordDir, FileDialog::Mode::Folder, kRecordDialogTitle, app.settings().recordDir);
     }
   }
-  float stepsPerSecond = speed();
-  if (ImGui::SliderFloat("Speed", &stepsPerSecond, kMinSpeed, kMaxSpeed, "%.0f steps/s", ImGuiSliderFlags_Logarithmic))
-    setSpeed(stepsPerSecond);
+  float stepsPerSecond = app.speed();
+  if (ImGui::SliderFloat("Speed", &stepsPerSecond, App::kMinSpeed, App::kMaxSpeed, "%.0f steps/s", ImGuiSliderFlags_Logarithmic))
+    app.setSpeed(stepsPerSecond);
   helpMarker("From one step per second to thousands per frame; big runs are spread over frames. "
              "The , and . keys halve and double it.");
-  int g = granularity() == Granularity::Expansion ? 0 : 1;
-  ImGui::TextUnformatted(paneCount() > 1 ? "Step panes by" : "Play by");
+  int g = app.granularity() == Granularity::Expansion ? 0 : 1;
+  ImGui::TextUnformatted(app.paneCount() > 1 ? "Step panes by" : "Play by");
   ImGui::SameLine();
-  if (ImGui::RadioButton("expansion", &g, 0)) setGranularity(Granularity::Expansion);
+  if (ImGui::RadioButton("expansion", &g, 0)) app.setGranularity(Granularity::Expansion);
   ImGui::SameLine();
-  if (ImGui::RadioButton("agent move", &g, 1)) setGranularity(Granularity::Move);
+  if (ImGui::RadioButton("agent move", &g, 1)) app.setGranularity(Granularity::Move);
 }
 
-void App::drawEditSection() {
-  int t = static_cast<int>(tool_);
-  if (ImGui::RadioButton("Wall (B)", &t, 0)) tool_ = Tool::Wall;
+static void drawEditSection(App& app) {
+  PanelState& ui = app.panels();
+  const Document& doc = app.document();
+  int t = static_cast<int>(app.tool());
+  if (ImGui::RadioButton("Wall (B)", &t, 0)) app.setTool(Tool::Wall);
   ImGui::SameLine();
-  if (ImGui::RadioButton("Erase (E)", &t, 1)) tool_ = Tool::Erase;
+  if (ImGui::RadioButton("Erase (E)", &t, 1)) app.setTool(Tool::Erase);
   ImGui::SameLine();
-  if (ImGui::RadioButton("Terrain (H)", &t, 2)) setTerrainLetter(terrainLetter_);
+  if (ImGui::RadioButton("Terrain (H)", &t, 2)) app.setTerrainLetter(app.terrainLetter());
   // The palette: the costs table's passable letters, the brush's one highlighted.
   int shown = 0;
-  for (char l : doc_.costs.letters()) {
-    const int cost = doc_.costs.costOf(l);
+  for (char l : doc.costs.letters()) {
+    const int cost = doc.costs.costOf(l);
     if (cost <= 0) continue;
     const std::string label = std::string(1, l) + " " + std::to_string(cost) + "##terrain" + std::to_string(shown);
     if (shown++ % 7) ImGui::SameLine();
-    if (ImGui::Selectable(label.c_str(), tool_ == Tool::Terrain && l == terrainLetter_, 0,
+    if (ImGui::Selectable(label.c_str(), app.tool() == Tool::Terrain && l == app.terrainLetter(), 0,
                           ImVec2(ImGui::GetFontSize() * 2.6f, 0)))
-      setTerrainLetter(l);
+      app.setTerrainLetter(l);
   }
-  if (ImGui::SmallButton("Terrain costs...")) showTerrain_ = true;
-  int b = settings_.brush;
-  if (ImGui::SliderInt("Brush", &b, 1, 15)) setBrush(b);
-  if (ImGui::Button("New grid...")) openNewGridPopup_ = true;
+  if (ImGui::SmallButton("Terrain costs...")) ui.showTerrain = true;
+  int b = app.settings().brush;
+  if (ImGui::SliderInt("Brush", &b, 1, 15)) app.setBrush(b);
+  if (ImGui::Button("New grid...")) ui.openNewGridPopup = true;
   ImGui::SameLine();
-  if (ImGui::Button("Undo")) undo();
+  if (ImGui::Button("Undo")) app.undo();
   ImGui::SameLine();
-  if (ImGui::Button("Redo")) redo();
+  if (ImGui::Button("Redo")) app.redo();
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextDisabled("Left drag paints, right drag erases; drag S / G to move them. Wheel zooms.");
   ImGui::PopTextWrapPos();
 }
 
-void App::drawMetrics() {
-  const RunController& run = pane(selected_);
+static void drawMetrics(App& app) {
+  const RunController& run = app.pane(app.selectedPane());
   const NavigationResult r = run.result();
-  if (paneCount() > 1) ImGui::Text("Pane %d: %s", selected_ + 1, run.displayName().c_str());
+  if (app.paneCount() > 1) ImGui::Text("Pane %d: %s", app.selectedPane() + 1, run.displayName().c_str());
   if (ImGui::BeginTable("metrics", 2, ImGuiTableFlags_RowBg)) {
     auto row = [](const char* k, const std::string& v) {
       ImGui::TableNextRow();
@@ -405,40 +379,16 @@ void App::drawMetrics() {
   }
 }
 
-void App::drawSidePanel(const render::Rect& area) {
-  fixedWindow("Algorithm", area);
-  const RunController& run = pane(selected_);
-  const float avail = ImGui::GetContentRegionAvail().y;
-  // Long lines wrap at the panel's edge (nothing is cut off on a small screen).
-  ImGui::BeginChild("code", ImVec2(0, avail * 0.55f), true);
-  ImGui::PushTextWrapPos(0.0f);
-  drawPseudoCode(run);
-  ImGui::PopTextWrapPos();
-  ImGui::EndChild();
-  if (!messages_.empty()) {
-    // Files and errors, in full (the status line clips them).
-    ImGui::TextUnformatted("Messages");
-    const float lineH = ImGui::GetTextLineHeightWithSpacing();
-    const float h = std::min(static_cast<float>(messages_.size()), 4.0f) * lineH + lineH * 0.6f;
-    ImGui::BeginChild("messages", ImVec2(0, h), true);
-    for (const AppMessage& m : messages_) {
-      if (m.error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
-      ImGui::TextWrapped("%s", m.text.c_str());
-      if (m.error) ImGui::PopStyleColor();
-    }
-    if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 2.0f) ImGui::SetScrollHereY(1.0f);
-    ImGui::EndChild();
-  }
-  ImGui::TextUnformatted("Log");
-  ImGui::BeginChild("log", ImVec2(0, 0), true);
-  ImGui::PushTextWrapPos(0.0f);
-  drawLog(run);
-  ImGui::PopTextWrapPos();
-  ImGui::EndChild();
+void drawControls(App& app, const render::Rect& area) {
+  fixedWindow("Controls", area);
+  if (ImGui::CollapsingHeader("Planner", ImGuiTreeNodeFlags_DefaultOpen)) drawPlannerSection(app);
+  if (ImGui::CollapsingHeader("Run", ImGuiTreeNodeFlags_DefaultOpen)) drawRunSection(app);
+  if (ImGui::CollapsingHeader("Edit", ImGuiTreeNodeFlags_DefaultOpen)) drawEditSection(app);
+  if (ImGui::CollapsingHeader("Metrics", ImGuiTreeNodeFlags_DefaultOpen)) drawMetrics(app);
   ImGui::End();
 }
 
-void App::drawPseudoCode(const RunController& run) {
+static void drawPseudoCode(const RunController& run) {
   const PlannerInfo* info = findPlanner(run.config().plannerId);
   if (!info) return;
   const PseudoCode& code = info->pseudo;
@@ -460,7 +410,7 @@ void App::drawPseudoCode(const RunController& run) {
   }
 }
 
-void App::drawLog(const RunController& run) {
+static void drawLog(const RunController& run) {
   const bool atBottom = ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 2.0f;
   if (run.log().empty()) ImGui::TextDisabled("Press Space to run, N to step one expansion.");
   // Wrapped lines differ in height, which a list clipper cannot skip over:
@@ -469,38 +419,73 @@ void App::drawLog(const RunController& run) {
   if (atBottom) ImGui::SetScrollHereY(1.0f);
 }
 
-void App::drawNewGridDialog() {
-  if (openNewGridPopup_) {
+void drawSidePanel(App& app, const render::Rect& area) {
+  fixedWindow("Algorithm", area);
+  const RunController& run = app.pane(app.selectedPane());
+  const float avail = ImGui::GetContentRegionAvail().y;
+  // Long lines wrap at the panel's edge (nothing is cut off on a small screen).
+  ImGui::BeginChild("code", ImVec2(0, avail * 0.55f), true);
+  ImGui::PushTextWrapPos(0.0f);
+  drawPseudoCode(run);
+  ImGui::PopTextWrapPos();
+  ImGui::EndChild();
+  if (!app.messages().empty()) {
+    // Files and errors, in full (the status line clips them).
+    ImGui::TextUnformatted("Messages");
+    const float lineH = ImGui::GetTextLineHeightWithSpacing();
+    const float h = std::min(static_cast<float>(app.messages().size()), 4.0f) * lineH + lineH * 0.6f;
+    ImGui::BeginChild("messages", ImVec2(0, h), true);
+    for (const AppMessage& m : app.messages()) {
+      if (m.error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
+      ImGui::TextWrapped("%s", m.text.c_str());
+      if (m.error) ImGui::PopStyleColor();
+    }
+    if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 2.0f) ImGui::SetScrollHereY(1.0f);
+    ImGui::EndChild();
+  }
+  ImGui::TextUnformatted("Log");
+  ImGui::BeginChild("log", ImVec2(0, 0), true);
+  ImGui::PushTextWrapPos(0.0f);
+  drawLog(run);
+  ImGui::PopTextWrapPos();
+  ImGui::EndChild();
+  ImGui::End();
+}
+
+void drawNewGridDialog(App& app) {
+  PanelState& ui = app.panels();
+  const Document& doc = app.document();
+  if (ui.openNewGridPopup) {
     ImGui::OpenPopup("New grid");
-    openNewGridPopup_ = false;
-    genParams_.width = doc_.grid.width();
-    genParams_.height = doc_.grid.height();
-    genParams_.connectivity = doc_.grid.connectivity();
+    ui.openNewGridPopup = false;
+    ui.genParams.width = doc.grid.width();
+    ui.genParams.height = doc.grid.height();
+    ui.genParams.connectivity = doc.grid.connectivity();
   }
   if (!ImGui::BeginPopupModal("New grid", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::InputInt("Width", &genParams_.width);
-  ImGui::InputInt("Height", &genParams_.height);
-  genParams_.width = std::clamp(genParams_.width, 2, 2048);
-  genParams_.height = std::clamp(genParams_.height, 2, 2048);
-  if (ImGui::BeginCombo("Generator", std::string(generatorLabel(genParams_.kind)).c_str())) {
+  ImGui::InputInt("Width", &ui.genParams.width);
+  ImGui::InputInt("Height", &ui.genParams.height);
+  ui.genParams.width = std::clamp(ui.genParams.width, 2, 2048);
+  ui.genParams.height = std::clamp(ui.genParams.height, 2, 2048);
+  if (ImGui::BeginCombo("Generator", std::string(generatorLabel(ui.genParams.kind)).c_str())) {
     for (GeneratorKind k : kGeneratorKinds)
-      if (ImGui::Selectable(std::string(generatorLabel(k)).c_str(), k == genParams_.kind)) genParams_.kind = k;
+      if (ImGui::Selectable(std::string(generatorLabel(k)).c_str(), k == ui.genParams.kind)) ui.genParams.kind = k;
     ImGui::EndCombo();
   }
-  if (genParams_.kind != GeneratorKind::Empty) {
-    ImGui::InputScalar("Seed", ImGuiDataType_U64, &genParams_.seed);
+  if (ui.genParams.kind != GeneratorKind::Empty) {
+    ImGui::InputScalar("Seed", ImGuiDataType_U64, &ui.genParams.seed);
     helpMarker("The same seed gives the same map on every machine: a class can share \"seed 42\".");
   }
-  if (genParams_.kind == GeneratorKind::Random) {
-    float d = static_cast<float>(genParams_.density);
-    if (ImGui::SliderFloat("Density", &d, 0.0f, 0.6f, "%.2f")) genParams_.density = d;
+  if (ui.genParams.kind == GeneratorKind::Random) {
+    float d = static_cast<float>(ui.genParams.density);
+    if (ImGui::SliderFloat("Density", &d, 0.0f, 0.6f, "%.2f")) ui.genParams.density = d;
   }
-  int conn = genParams_.connectivity == Connectivity::Four ? 0 : 1;
-  if (ImGui::RadioButton("4-connected", &conn, 0)) genParams_.connectivity = Connectivity::Four;
+  int conn = ui.genParams.connectivity == Connectivity::Four ? 0 : 1;
+  if (ImGui::RadioButton("4-connected", &conn, 0)) ui.genParams.connectivity = Connectivity::Four;
   ImGui::SameLine();
-  if (ImGui::RadioButton("8-connected", &conn, 1)) genParams_.connectivity = Connectivity::Eight;
+  if (ImGui::RadioButton("8-connected", &conn, 1)) ui.genParams.connectivity = Connectivity::Eight;
   if (ImGui::Button("Create") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
-    newGrid(genParams_);
+    app.newGrid(ui.genParams);
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
@@ -508,34 +493,17 @@ void App::drawNewGridDialog() {
   ImGui::EndPopup();
 }
 
-void App::drawDialogs() {
-  drawFilePrompts();
-  drawTerrainWindow();
-  drawNewGridDialog();
-  if (openAutosavePopup_) {
-    ImGui::OpenPopup("Restore unsaved map?");
-    openAutosavePopup_ = false;
-  }
-  if (ImGui::BeginPopupModal("Restore unsaved map?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::TextUnformatted("The last session ended with unsaved changes.\nRestore that map?");
-    if (!offerAutosave_) ImGui::CloseCurrentPopup();  // answered, also through answerAutosave()
-    if (ImGui::Button("Restore")) answerAutosave(true);
-    ImGui::SameLine();
-    if (ImGui::Button("Discard")) answerAutosave(false);
-    ImGui::EndPopup();
-  }
-}
-
-void App::drawHelp() {
-  helpDrawn_.clear();
-  if (!showHelp_) return;
+void drawHelp(App& app) {
+  PanelState& ui = app.panels();
+  ui.helpDrawn.clear();
+  if (!ui.showHelp) return;
   // Inside the screen at any size: its rows wrap instead of running off the edge.
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const ImVec2 most(std::max(200.0f, display.x - 40.0f), std::max(150.0f, display.y - 60.0f));
   ImGui::SetNextWindowSize(ImVec2(std::min(ImGui::GetFontSize() * 36.0f, most.x), std::min(560.0f, most.y)),
                            ImGuiCond_Appearing);
   ImGui::SetNextWindowSizeConstraints(ImVec2(160, 120), most);
-  if (ImGui::Begin("Help", &showHelp_)) {
+  if (ImGui::Begin("Help", &ui.showHelp)) {
     ImGui::TextWrapped("replan animates grid path planners one expansion at a time. Paint walls, move S and G, "
                        "pick a planner and press Space. Paint while it runs to watch LPA* and D* Lite repair "
                        "their plans.");
@@ -550,7 +518,7 @@ void App::drawHelp() {
         ImGui::TextWrapped("%s", row.keys.c_str());
         ImGui::TableNextColumn();
         ImGui::TextWrapped("%s", row.action.c_str());
-        helpDrawn_.push_back(row);
+        ui.helpDrawn.push_back(row);
       }
       ImGui::EndTable();
     }
@@ -558,40 +526,41 @@ void App::drawHelp() {
   ImGui::End();
 }
 
-std::vector<std::string> App::summaryLines() {
+std::vector<std::string> summaryLines(const App& app) {
   std::vector<std::string> lines;
   // Who did best on each of the paper's metrics, among the panes that reached the goal.
   auto best = [&](const char* what, auto value) {
     int bi = -1;
     double bv = kInf;
-    for (int i = 0; i < paneCount(); ++i) {
-      const NavigationResult r = pane(i).result();
+    for (int i = 0; i < app.paneCount(); ++i) {
+      const NavigationResult r = app.pane(i).result();
       if (r.reached && value(r) < bv) {
         bv = value(r);
         bi = i;
       }
     }
-    if (bi >= 0) lines.push_back(std::string(what) + ": " + pane(bi).displayName() + " (" + render::formatValue(bv) + ")");
+    if (bi >= 0) lines.push_back(std::string(what) + ": " + app.pane(bi).displayName() + " (" + render::formatValue(bv) + ")");
   };
   best("Fewest expansions", [](const NavigationResult& r) { return static_cast<double>(r.expanded); });
   best("Cheapest trajectory", [](const NavigationResult& r) { return r.cost; });
   best("Least planning time (ms)", [](const NavigationResult& r) { return r.planningMillis; });
-  for (int i = 0; i < paneCount(); ++i)
-    if (!pane(i).result().reached) lines.push_back(pane(i).displayName() + ": " + pane(i).statusText());
+  for (int i = 0; i < app.paneCount(); ++i)
+    if (!app.pane(i).result().reached) lines.push_back(app.pane(i).displayName() + ": " + app.pane(i).statusText());
   return lines;
 }
 
 // The summary sits in a strip the grid window keeps free below the panes and
-// the comparison table (summaryRect_), so it never covers a pane.
-void App::drawSummary() {
-  if (!showSummary_ || summaryRect_.height() < 1.0f) return;
-  ImGui::SetNextWindowPos(summaryRect_.min);
-  ImGui::SetNextWindowSize(ImVec2(summaryRect_.width(), summaryRect_.height()));
-  if (ImGui::Begin("Run summary", &showSummary_,
+// the comparison table (ui.summaryRect), so it never covers a pane.
+void drawSummary(App& app) {
+  PanelState& ui = app.panels();
+  if (!ui.showSummary || ui.summaryRect.height() < 1.0f) return;
+  ImGui::SetNextWindowPos(ui.summaryRect.min);
+  ImGui::SetNextWindowSize(ImVec2(ui.summaryRect.width(), ui.summaryRect.height()));
+  if (ImGui::Begin("Run summary", &ui.showSummary,
                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar)) {
     ImGui::PushTextWrapPos(0.0f);
-    for (const std::string& line : summaryLines()) ImGui::BulletText("%s", line.c_str());
+    for (const std::string& line : summaryLines(app)) ImGui::BulletText("%s", line.c_str());
     ImGui::PopTextWrapPos();
   }
   ImGui::End();
