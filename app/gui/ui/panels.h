@@ -45,7 +45,7 @@ struct PanelState {
   }
 };
 
-// panels.cpp
+// panel_menu.cpp, panel_controls.cpp, panel_algorithm.cpp, panel_dialogs.cpp
 void drawMenuBar(App& app);
 void drawControls(App& app, const render::Rect& area);  // planner, run, edit and metrics sections
 void drawSidePanel(App& app, const render::Rect& area);  // pseudo-code, messages and the run's log
