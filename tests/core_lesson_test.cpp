@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "replan/lesson.h"
 #include "replan/map_io.h"
@@ -327,4 +329,23 @@ TEST_CASE("cli: lesson --check prints the summary, --run plays the panes, a bad 
   CHECK(r.code == 2);
   CHECK(r.out.empty());
   CHECK_THAT(r.err, Catch::Contains(bad.string() + ":10: unknown planner 'nope'"));
+}
+
+TEST_CASE("cli: lesson --run notes a refused at_step change as it does an at_move one") {
+  // A one-row corridor: the agent stands on (0,0) until its first move and on (1,0) after it.
+  const std::string head = "map_ascii = '''\n......\n'''\nstart = [0, 0]\ngoal = [5, 0]\n" + kPane + "[[change]]\n";
+  std::vector<int> codes;
+  for (const auto& [moment, cell, where] :
+       {std::tuple<std::string, std::string, std::string>{"at_move = 1", "1,0", "at move 1, step "},
+        std::tuple<std::string, std::string, std::string>{"at_step = 1", "0,0", "at move 0, step 1, "}}) {
+    INFO(moment);
+    const fs::path file = cli_test::scratch() / "refused.lesson";
+    std::ofstream(file) << head << moment << "\ndo = [\"block " << cell << "\"]\n";  // [[change]] on line 8
+    const cli_test::Run r = cli_test::cli({"lesson", "--check", file.string(), "--run"});
+    INFO(r.out << r.err);
+    codes.push_back(r.code);
+    CHECK_THAT(r.out, Catch::Contains("  line 8: change " + where) && Catch::Contains("(1 refused by the navigator)"));
+    CHECK_THAT(r.out, Catch::Contains("  reached: moves 5"));
+  }
+  CHECK(codes == std::vector<int>{0, 0});
 }

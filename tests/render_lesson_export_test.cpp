@@ -8,6 +8,7 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "png.h"
@@ -119,4 +120,33 @@ TEST_CASE("render --lesson with a bad lesson is exit 2 with FILE:LINE and writes
   CHECK(r.code == 2);
   CHECK(r.err.rfind(bad.string() + ":7:", 0) == 0);
   CHECK_FALSE(fs::exists(dir));
+}
+
+// A one-row corridor: the agent stands on (0,0) until its first move and on
+// (1,0) after it, so a change blocking that cell is refused by the navigator.
+std::string refusedLesson(const std::string& moment, const std::string& cell) {
+  return "map_ascii = '''\n......\n'''\n"      // 1-3
+         "start = [0, 0]\ngoal = [5, 0]\n"     // 4-5
+         "[[pane]]\nplanner = \"dstar-lite\"\n"  // 6-7
+         "[[change]]\n" +                      // 8
+         moment + "\n"                         // 9
+         "do = [\"block " + cell + "\"]\n";    // 10
+}
+
+TEST_CASE("render --lesson reports refused at_step changes as it does at_move ones, with FILE:LINE",
+          "[render][lesson]") {
+  std::vector<int> codes;
+  for (const auto& [moment, cell] : {std::pair<std::string, std::string>{"at_move = 1", "1,0"},
+                                     std::pair<std::string, std::string>{"at_step = 1", "0,0"}}) {
+    INFO(moment);
+    const fs::path file = scratch() / "refused.lesson";
+    std::ofstream(file) << refusedLesson(moment, cell);
+    const Run r = cli({"render", "--lesson", file.string(), "--size", "96x64", "--out", (scratch() / "refused").string()});
+    INFO(r.err);
+    codes.push_back(r.code);
+    CHECK_THAT(r.err, Catch::Contains("replan-cli render: dstar-lite: change at " + file.string() + ":10 refused (" +
+                                      cell + ": the agent's cell or the goal)"));
+    CHECK_THAT(r.err, Catch::Contains("dstar-lite: reached"));
+  }
+  CHECK(codes == std::vector<int>{0, 0});  // a refusal is a note, the export still succeeds
 }

@@ -181,6 +181,9 @@ int run(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = processCpuSeconds();
   const render::LessonPlayer* shownLesson = nullptr;  // whose caption the frames show
+  // Per pane, the lesson's at_step changes its navigator refused (the at_move
+  // ones are the pane's own refused()).
+  std::vector<std::vector<WorldChange>> refusedAtStep(infos.size());
   // keepUpdated: the next frame shows this step's highlights again (a pause held).
   auto writeFrame = [&](bool keepUpdated) {
     std::vector<render::GridScene> scenes;
@@ -274,6 +277,7 @@ int run(const Args& args) {
       for (auto& p : ps) p->clearUpdated();
       emit(false);
     }
+    for (size_t i = 0; i < ps.size(); ++i) refusedAtStep[i] = player.refusedAtStep(i);
     shownLesson = nullptr;
   };
 
@@ -312,10 +316,16 @@ int run(const Args& args) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpuMs = (processCpuSeconds() - cpu0) * 1000.0;
 
-  for (auto& p : panes) {
-    for (const WorldChange& c : p->refused())
-      std::cerr << "replan-cli render: " << p->info().id << ": change at line " << c.line << " refused ("
-                << c.cell.x << "," << c.cell.y << ": the agent's cell or the goal)\n";
+  const std::string changesFile = lesson ? lesson->file : args.has("changes") ? args.str("changes") : "";
+  for (size_t i = 0; i < panes.size(); ++i) {
+    const auto& p = panes[i];
+    std::vector<WorldChange> refused = p->refused();  // at_move (or --changes)
+    refused.insert(refused.end(), refusedAtStep[i].begin(), refusedAtStep[i].end());
+    std::stable_sort(refused.begin(), refused.end(),
+                     [](const WorldChange& a, const WorldChange& b) { return a.line < b.line; });
+    for (const WorldChange& c : refused)
+      std::cerr << "replan-cli render: " << p->info().id << ": change at " << changesFile << ":" << c.line
+                << " refused (" << c.cell.x << "," << c.cell.y << ": the agent's cell or the goal)\n";
     const NavigationResult r = p->navigator().result();
     std::cerr << "replan-cli render: " << p->info().id << ": " << phaseName(p->navigator().phase())
               << ", " << r.moves << " moves, cost " << render::formatValue(r.cost) << ", " << r.expanded
