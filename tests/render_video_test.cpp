@@ -4,13 +4,17 @@
 // failed export leaves no file, temporary or partial, behind.
 #include <catch2/catch.hpp>
 
+#include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "async_video_writer.h"
@@ -59,6 +63,41 @@ video::VideoOptions atFps(int fps) {
   return o;
 }
 
+// The top-level boxes of an MP4 file in file order: type and size. A box is
+// a 4-byte big-endian size and a 4-character type; size 1 means a 64-bit
+// size follows, size 0 that the box runs to the end of the file.
+std::vector<std::pair<std::string, uint64_t>> topLevelBoxes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const uint64_t length = fs::file_size(path);
+  auto be = [&](int bytes) {
+    uint64_t v = 0;
+    for (int i = 0; i < bytes; ++i) v = v << 8 | static_cast<uint8_t>(in.get());
+    return v;
+  };
+  std::vector<std::pair<std::string, uint64_t>> boxes;
+  for (uint64_t at = 0; at + 8 <= length;) {
+    in.seekg(static_cast<std::streamoff>(at));
+    uint64_t size = be(4);
+    std::string type(4, ' ');
+    in.read(type.data(), 4);
+    if (size == 1) size = be(8);
+    else if (size == 0) size = length - at;
+    if (!in || size < 8 || size > length - at) throw std::runtime_error(path.string() + ": bad box at " + std::to_string(at));
+    boxes.emplace_back(type, size);
+    at += size;
+  }
+  return boxes;
+}
+
+// Whether the MP4's index (moov) comes before its frames (mdat): "faststart".
+bool moovBeforeMdat(const fs::path& path) {
+  const auto boxes = topLevelBoxes(path);
+  const auto first = [&](const char* type) {
+    return std::find_if(boxes.begin(), boxes.end(), [&](const auto& b) { return b.first == type; });
+  };
+  return first("moov") != boxes.end() && first("mdat") != boxes.end() && first("moov") < first("mdat");
+}
+
 double rate(const video_test::Probe& p) { return p.rate.den ? static_cast<double>(p.rate.num) / p.rate.den : 0; }
 
 // A frame of `colours` vertical stripes, each its own colour.
@@ -100,6 +139,7 @@ TEST_CASE("render to MP4, WebM and GIF: decodable, the PNG export's frame count 
     CHECK(p.width == 160);
     CHECK(p.height == 128);
     CHECK(rate(p) == Approx(30).margin(0.5));  // the default
+    if (name == "run.mp4") CHECK(moovBeforeMdat(dir / name));  // plays while loading
   }
   CHECK(tempFiles(dir) == 0);
 
@@ -353,4 +393,98 @@ TEST_CASE("GifPalette keeps every colour when they fit, and the frequent ones ex
     REQUIRE((c >> 8 & 255) == many[i * 4 + 1]);
     REQUIRE((c & 255) == many[i * 4 + 2]);
   }
+}
+
+TEST_CASE("topLevelBoxes reads 32-bit, 64-bit and to-the-end box sizes", "[render][video]") {
+  const fs::path path = scratch() / "boxes.mp4";
+  {
+    std::ofstream out(path, std::ios::binary);
+    const unsigned char bytes[] = {0, 0, 0, 12, 'f', 't', 'y', 'p', 'i', 's', 'o', 'm',          // 12 bytes
+                                   0, 0, 0, 1,  'm', 'd', 'a', 't', 0, 0, 0, 0, 0, 0, 0, 20,  // 64-bit: 20
+                                   1, 2, 3, 4,                                                 // its payload
+                                   0, 0, 0, 0,  'm', 'o', 'o', 'v', 9, 9};                   // to the end
+    out.write(reinterpret_cast<const char*>(bytes), sizeof bytes);
+  }
+  using Boxes = std::vector<std::pair<std::string, uint64_t>>;
+  CHECK(topLevelBoxes(path) == Boxes{{"ftyp", 12}, {"mdat", 20}, {"moov", 10}});
+  CHECK_FALSE(moovBeforeMdat(path));
+}
+
+TEST_CASE("VideoWriter writes MP4 faststart (moov before mdat) with either encoder", "[render][video]") {
+  const fs::path dir = scratch() / "faststart";
+  fs::create_directories(dir);
+  for (const std::string encoder : {"libx264", "mpeg4"}) {
+    INFO(encoder);
+    video::VideoOptions o = atFps(10);
+    o.encoders = {encoder};
+    const fs::path path = dir / (encoder + ".mp4");
+    video::VideoWriter w(path.string(), 64, 48, o);
+    for (int i = 0; i < 12; ++i) w.addFrame(stripes(64, 48, 4, i).data(), 64, 48);
+    w.finish();
+    const auto boxes = topLevelBoxes(path);
+    INFO(boxes.size() << " boxes, first " << boxes.front().first);
+    CHECK(boxes.front().first == "ftyp");
+    CHECK(moovBeforeMdat(path));
+    CHECK(video_test::probe(path.string()).frames == 12);
+  }
+  CHECK(tempFiles(dir) == 0);
+}
+
+TEST_CASE("VideoWriter: a disk that fills up in the MP4's faststart pass fails finish(), the earlier file unchanged",
+          "[render][video][io]") {
+  // Many small frames make a large index (moov, several bytes per frame), so
+  // the frames, written as they come, fit where the file with its index in
+  // front of them (moved there by the trailer's second pass) does not.
+  const int frames = 1500;
+  const auto write = [&](const fs::path& path) {
+    video::VideoWriter w(path.string(), 32, 32, atFps(30));
+    for (int i = 0; i < frames; ++i) w.addFrame(stripes(32, 32, 4, i / 100).data(), 32, 32);
+    w.finish();
+  };
+  const fs::path reference = scratch() / "faststart_reference.mp4";
+  write(reference);
+  REQUIRE(moovBeforeMdat(reference));
+  uint64_t moov = 0;
+  for (const auto& [type, size] : topLevelBoxes(reference)) moov += type == "moov" ? size : 0;
+  const uint64_t whole = fs::file_size(reference), page = 4096;
+  const auto pages = [&](uint64_t bytes) { return (bytes + page - 1) / page; };
+  INFO("the file " << whole << " bytes, its index " << moov);
+  REQUIRE(pages(whole) >= pages(whole - moov) + 2);  // room for the frames alone, not for the index too
+
+  test_disk::TinyTmpfs disk(scratch() / "tiny_faststart", static_cast<int>(pages(whole) * 4 + 64));
+  if (!disk.mounted) {
+    WARN("skipped the full-disk case: " << disk.why);
+    return;
+  }
+  const fs::path target = disk.dir / "lesson.mp4", filler = disk.dir / "filler";
+  std::ofstream(target) << "the earlier video";
+  const auto freeBytes = [&] {
+    struct statvfs v {};
+    REQUIRE(::statvfs(disk.dir.c_str(), &v) == 0);
+    return static_cast<uint64_t>(v.f_bavail) * v.f_frsize;
+  };
+  const auto leaveFree = [&](uint64_t freePages) {  // fills the disk up to that many free pages
+    const uint64_t now = freeBytes() + (fs::exists(filler) ? fs::file_size(filler) : 0);
+    REQUIRE(now >= freePages * page);
+    std::ofstream(filler, std::ios::binary) << std::string(now - freePages * page, 'x');
+    REQUIRE(freeBytes() == freePages * page);
+  };
+
+  leaveFree(pages(whole - moov) + 1);
+  {
+    video::VideoWriter w(target.string(), 32, 32, atFps(30));
+    REQUIRE_NOTHROW([&] {  // the frames fit
+      for (int i = 0; i < frames; ++i) w.addFrame(stripes(32, 32, 4, i / 100).data(), 32, 32);
+    }());
+    CHECK_THROWS_WITH(w.finish(), Catch::Contains("writing: No space left on device"));
+    CHECK_THROWS_WITH(w.finish(), Catch::Contains("an earlier frame failed"));  // and stays failed
+  }
+  CHECK(slurp(target) == "the earlier video");
+  CHECK(tempFiles(disk.dir) == 0);
+
+  leaveFree(pages(whole) + 1);  // room for the whole file: the same frames make it
+  write(target);
+  CHECK(moovBeforeMdat(target));
+  CHECK(fs::file_size(target) == whole);
+  CHECK(tempFiles(disk.dir) == 0);
 }

@@ -295,7 +295,17 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, const V
   m.stream->time_base = m.enc->time_base;
   m.stream->avg_frame_rate = AVRational{m.fps, 1};
   m.check(avio_open(&m.mux->pb, m.temp.c_str(), AVIO_FLAG_WRITE), "opening");
-  m.check(avformat_write_header(m.mux, nullptr), "writing");
+  // MP4: the index (moov) before the frames (mdat), so a browser or slide
+  // tool plays the file while it is still loading. The muxer moves it there
+  // in av_write_trailer, rewriting the temporary file in place (it reopens
+  // it by name for reading); a full disk then fails finish() like any write.
+  AVDictionary* muxOpts = nullptr;
+  if (m.format == Format::Mp4) av_dict_set(&muxOpts, "movflags", "+faststart", 0);
+  const int header = avformat_write_header(m.mux, &muxOpts);
+  const bool unused = av_dict_count(muxOpts) > 0;  // left in the dictionary: the muxer does not know it
+  av_dict_free(&muxOpts);
+  m.check(header, "writing");
+  if (unused) m.fail("this libavformat's mp4 muxer has no movflags=+faststart");
 
   m.frame = av_frame_alloc();
   m.packet = av_packet_alloc();
