@@ -7,13 +7,14 @@
 //   w.finish();                             // run.mp4 appears only now
 //
 // The file is written under a temporary name beside the target
-// (.run.mp4.partial-PID-N) and renamed into place by finish(); a writer
+// (run.mp4.tmp.PID.N) and renamed into place by finish(); a writer
 // destroyed without finish() (an error, an exception) removes it, so the
 // target is either the complete new file or whatever it was before.
 // Formats by extension: .mp4 H.264 (libx264; MPEG-4 part 2 where libavcodec
 // has no H.264 encoder, with a note), .webm VP9 (else VP8), .gif 255-colour
 // palette without dithering. MP4 and WebM are yuv420p, so odd sizes are padded
-// to even by repeating the last column/row.
+// to even by repeating the last column/row. MP4 is "faststart" (the index
+// before the frames), so browsers and slide tools play it while it loads.
 #pragma once
 
 #include <cstdint>
