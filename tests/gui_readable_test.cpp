@@ -147,3 +147,30 @@ TEST_CASE("1280x720: pseudo-code, log and help wrap at their window's edge") {
     CHECK(windowRect(w).max.y <= static_cast<float>(h.height()));
   }
 }
+
+TEST_CASE("1280x720 presentation mode: a long status line wraps inside the window, below the panes") {
+  Harness h(1280, 720);
+  emptyGrid(h, 30, 30, {1, 1}, {28, 28});
+  h.key('P');
+  REQUIRE(h.app().settings().presentation);
+  const std::string missing = "/no/such/folder/with/a/rather/long/name/for/a/class/of/students/lesson-map-42.map";
+  REQUIRE_FALSE(h.app().openFile(missing));
+  h.frames(2);
+  const std::string status = h.app().statusText();
+  REQUIRE(status.find(missing) != std::string::npos);
+  const render::Rect line = h.app().statusRect();
+  // The test means something: on one line the status would run past the window.
+  REQUIRE(ImGui::CalcTextSize(status.c_str()).x > line.width());
+  CHECK(line.height() >= 2 * ImGui::GetTextLineHeight());
+  CHECK(ImGui::CalcTextSize(status.c_str(), nullptr, false, line.width()).y <= line.height());
+  CHECK(line.max.y <= static_cast<float>(h.height()));
+  CHECK(line.max.x <= static_cast<float>(h.width()));
+  CHECK(!overlap(h.app().paneRect(0), line));
+  // A short message takes one line again, and the pane grows back.
+  const float paneH = h.app().paneRect(0).height();
+  h.app().resetRun();  // "run reset"
+  h.frames(2);
+  INFO(h.app().statusText());
+  CHECK(h.app().statusRect().height() < line.height());
+  CHECK(h.app().paneRect(0).height() > paneH);
+}

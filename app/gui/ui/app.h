@@ -230,6 +230,10 @@ class App {
   // the summary never covers a pane).
   const render::Rect& paneRect(int i) const { return paneView(i).rect; }
   const render::Rect& summaryRect() const { return panels_.summaryRect; }
+  // The status line below the panes in the last frame: the document, the
+  // recording, the frame rate and the message, wrapped to the window.
+  std::string statusText() const;
+  const render::Rect& statusRect() const { return statusRect_; }
 
  private:
   // What the GUI keeps of pane i besides its run (scheduler_.run(i)).
@@ -310,6 +314,7 @@ class App {
   RunScheduler scheduler_;
   std::vector<std::unique_ptr<PaneView>> views_;
   render::ViewState view_;
+  render::Rect statusRect_;
   render::Rect panesArea_;  // where the panes were laid out in the last frame
   int selected_ = 0;
 

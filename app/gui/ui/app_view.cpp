@@ -57,7 +57,14 @@ void App::drawGridWindow(const render::Rect& area) {
   dl->AddRectFilled(area.min, area.max, style.theme.background);
 
   const float pad = 6.0f;
-  const float statusH = ImGui::GetTextLineHeightWithSpacing() + 4.0f;
+  // The status line wraps (up to three lines) rather than run off a narrow
+  // or presentation-sized window; it keeps its room below the panes.
+  const std::string status = statusText();
+  const float statusW = std::max(1.0f, area.width() - 2 * pad);
+  const float lineH = ImGui::GetTextLineHeightWithSpacing();
+  const float statusH =
+      std::min(ImGui::CalcTextSize(status.c_str(), nullptr, false, statusW).y + ImGui::GetStyle().ItemSpacing.y, 3 * lineH) +
+      4.0f;
   const float tableH = paneCount() > 1 ? ImGui::GetTextLineHeightWithSpacing() * (paneCount() + 1.6f) + 8.0f : 0.0f;
   // A finished comparison opens the run summary once, in a strip of its own.
   if (paneCount() > 1 && anyActive() && allDone() && !panels_.summaryShownForRun) {
@@ -117,8 +124,17 @@ void App::drawGridWindow(const render::Rect& area) {
     y += tableH;
   }
   panels_.summaryRect = panels_.showSummary ? render::Rect{{area.min.x + pad, y}, {area.max.x - pad, y + summaryH}} : render::Rect{};
-  ImGui::SetCursorScreenPos(ImVec2(area.min.x + pad, area.max.y - statusH + 2.0f));
-  const ImVec4 text = ImGui::ColorConvertU32ToFloat4(style.theme.text);
+  statusRect_ = {{area.min.x + pad, area.max.y - statusH + 2.0f}, {area.max.x - pad, area.max.y}};
+  ImGui::SetCursorScreenPos(statusRect_.min);
+  ImGui::PushStyleColor(ImGuiCol_Text, style.theme.text);
+  ImGui::PushTextWrapPos(statusRect_.max.x - area.min.x);  // window-local
+  ImGui::TextUnformatted(status.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::PopStyleColor();
+  ImGui::End();
+}
+
+std::string App::statusText() const {
   std::string status = doc_.displayName() + (doc_.dirty ? "*" : "") + "  " + std::to_string(doc_.grid.width()) + "x" +
                        std::to_string(doc_.grid.height()) + "  " +
                        (doc_.grid.connectivity() == Connectivity::Four ? "4-conn" : "8-conn");
@@ -130,8 +146,7 @@ void App::drawGridWindow(const render::Rect& area) {
     status += perf;
   }
   if (!message_.empty()) status += "  |  " + message_;
-  ImGui::TextColored(text, "%s", status.c_str());
-  ImGui::End();
+  return status;
 }
 
 void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
