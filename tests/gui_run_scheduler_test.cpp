@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -148,4 +150,35 @@ TEST_CASE("scheduler: a lesson plays to its pause, keeps its own speed, and clos
   CHECK(closed != heard.status.end());
   CHECK(heard.status.back() == "options changed: the run was reset");
   CHECK(heard.errors.empty());
+}
+
+TEST_CASE("scheduler: a lesson's refused changes are told in the pane's log and Messages, once", "[gui][scheduler][lesson]") {
+  // A one-row corridor: the agent stands on (0,0) until its first move and on
+  // (1,0) after it, so a change blocking that cell is refused by the navigator.
+  for (const auto& [moment, cell] : {std::pair<std::string, std::string>{"at_move = 1", "1,0"},
+                                     std::pair<std::string, std::string>{"at_step = 1", "0,0"}}) {
+    INFO(moment);
+    const std::string path = std::string(REPLAN_TEST_OUTPUT_DIR) + "/refused.lesson";
+    std::filesystem::create_directories(REPLAN_TEST_OUTPUT_DIR);
+    std::ofstream(path) << "map_ascii = '''\n......\n'''\n"
+                           "start = [0, 0]\ngoal = [5, 0]\n"
+                           "[[pane]]\nplanner = \"dstar-lite\"\n"
+                           "[[change]]\n" +
+                               moment + "\n" + "do = [\"block " + cell + "\"]\n";  // line 10
+    Document doc;
+    Heard heard;
+    RunScheduler s = makeScheduler(doc, heard);
+    auto lesson = std::make_unique<replan::Lesson>(replan::loadLesson(path));
+    doc.grid = lesson->world;
+    doc.start = lesson->start;
+    doc.goal = lesson->goal;
+    s.openLesson(std::move(lesson));
+    s.runToEnd();
+    for (int frame = 0; frame < 100 && s.playing(); ++frame) s.tick(1.0f / 60, 1.0f);
+    REQUIRE(s.run(0).result().reached);
+    const std::string told = s.run(0).displayName() + ": the change at refused.lesson:10 was refused: (" + cell +
+                             ") is the agent's cell or the goal";
+    CHECK(std::count(heard.status.begin(), heard.status.end(), told) == 1);
+    CHECK(std::count(s.run(0).log().begin(), s.run(0).log().end(), told) == 1);
+  }
 }

@@ -266,6 +266,7 @@ void RunScheduler::startLessonRuns() {
   };
   driver.done = [this](size_t i) { return runs_[i]->done(); };
   player_ = std::make_unique<render::LessonPlayer>(std::move(played), std::move(sessions), std::move(driver));
+  refusalsNoted_.assign(runs_.size(), {});
   noteLessonPause();
 }
 
@@ -283,7 +284,30 @@ void RunScheduler::resumeLesson() {
   noteLessonPause();  // the next pause may be at the same moment
 }
 
+void RunScheduler::noteRefusals() {
+  if (!player_ || !lesson_) return;
+  refusalsNoted_.resize(runs_.size());
+  const std::string file = fs::path(lesson_->file).filename().string();
+  for (size_t i = 0; i < runs_.size() && i < player_->paneCount(); ++i) {
+    const render::RunSession* session = runs_[i]->session();
+    if (!session) continue;
+    auto report = [&](const std::vector<WorldChange>& refused, size_t& noted) {
+      for (; noted < refused.size(); ++noted) {
+        const WorldChange& c = refused[noted];
+        const std::string line = runs_[i]->displayName() + ": the change at " + file + ":" + std::to_string(c.line) +
+                                 " was refused: (" + std::to_string(c.cell.x) + "," + std::to_string(c.cell.y) +
+                                 ") is the agent's cell or the goal";
+        runs_[i]->note(line);
+        notes_.inform(line);
+      }
+    };
+    report(session->refused(), refusalsNoted_[i].atMove);
+    report(player_->refusedAtStep(i), refusalsNoted_[i].atStep);
+  }
+}
+
 void RunScheduler::noteLessonPause() {
+  noteRefusals();
   if (!player_ || !player_->paused()) return;
   pause();
   notes_.status("paused at " + fs::path(lesson_->file).filename().string() + ":" +

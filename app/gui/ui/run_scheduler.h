@@ -88,6 +88,9 @@ class RunScheduler {
   void stepLesson();  // one LessonPlayer::step (a pause is left first)
   void resumeLesson();
   void noteLessonPause();  // a pause reached: playback stops, the status line says so
+  // Scripted changes a pane's navigator refused since the last call (the
+  // agent's cell or the goal): a line in that pane's log and in Messages.
+  void noteRefusals();
   void stepped() {
     if (hooks_.stepped) hooks_.stepped();
   }
@@ -103,6 +106,10 @@ class RunScheduler {
   StepPacer pacer_;
   std::unique_ptr<Lesson> lesson_;
   std::unique_ptr<render::LessonPlayer> player_;  // over the panes' sessions, while they run the lesson
+  struct Reported {
+    size_t atMove = 0, atStep = 0;
+  };
+  std::vector<Reported> refusalsNoted_;  // per pane: the refused scripted changes reported so far
 };
 
 }  // namespace replan::ui
