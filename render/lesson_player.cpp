@@ -80,6 +80,27 @@ void LessonPlayer::step() {
   if (!any) fireSharedEvents(true);  // every running pane held by pauses the others never reach
 }
 
+uint64_t LessonPlayer::totalMoves() const {
+  uint64_t moves = 0;
+  for (const RunSession* s : sessions_) moves += s->navigator().moves();
+  return moves;
+}
+
+void LessonPlayer::advance() {
+  if (lesson_.playBy != LessonMoment::Move) {
+    step();
+    return;
+  }
+  const uint64_t before = totalMoves();
+  for (;;) {
+    const uint64_t stepsBefore = playerSteps_;
+    step();
+    // != rather than >: a relocated agent's count starts over. A step() that
+    // stepped no pane ends it too (it fires the pauses holding every pane).
+    if (paused_ || finished() || totalMoves() != before || playerSteps_ == stepsBefore) return;
+  }
+}
+
 void LessonPlayer::resume() {
   if (!paused_) return;
   paused_ = false;

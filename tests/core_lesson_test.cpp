@@ -61,7 +61,7 @@ struct TempDir {
 TEST_CASE("lesson: a complete inline lesson parses into map, panes, options and a sorted timeline") {
   const Lesson l = parse(kHead +
                          "world = \"known\"\nsensor = 2\nconnectivity = 4\ntie_break = \"smaller-g\"\n"
-                         "speed = 7.5\nreplan = \"every-change\"\nmax_moves = 90\n"
+                         "speed = 7.5\nreplan = \"every-change\"\nmax_moves = 90\nplay_by = \"move\"\n"
                          "[[pane]]\nplanner = \"rtaa\"\nlookahead = 3\n"
                          "[[pane]]\nplanner = \"astar\"\ntie_break = \"larger-g\"\nheuristic = \"zero\"\n"
                          "[[pause]]\nat_move = 2\ntext = \"look\"\n"
@@ -82,6 +82,8 @@ TEST_CASE("lesson: a complete inline lesson parses into map, panes, options and 
   CHECK(l.navigation.replan == NavigatorOptions::Replan::EveryChange);
   CHECK(l.navigation.maxMoves == 90);
   CHECK(l.speed == 7.5);
+  CHECK(l.playBy == LessonMoment::Move);
+  CHECK(lessonSummary(l).find("played by move, speed 7.5 moves/s") != std::string::npos);
   REQUIRE(l.panes.size() == 2);
   CHECK(l.panes[0].planner == "rtaa");
   CHECK(l.panes[0].search.lookahead == 3);
@@ -115,6 +117,8 @@ TEST_CASE("lesson: defaults, CRLF line ends and a map without a leading newline"
   CHECK_FALSE(l.navigation.knownWorld);
   CHECK(l.navigation.sensorRadius == 1);
   CHECK(l.panes[0].search.tieBreak == TieBreak::LargerG);
+  CHECK(l.playBy == LessonMoment::Step);
+  CHECK(lessonSummary(l).find("played by step, speed 20 steps/s") != std::string::npos);
   CHECK(l.timeline.empty());
 }
 
@@ -156,6 +160,9 @@ TEST_CASE("lesson: every bad input is a file:line message") {
       {kHead + "connectivity = 6\n" + p, "t.lesson:9: 'connectivity' must be 4 or 8"},
       {kHead + "world = \"half\"\n" + p, "t.lesson:9: 'world' = 'half' is not one of known, unknown"},
       {kHead + "speed = 0.5\n" + p, "t.lesson:9: 'speed' = 0.5 is outside 1..1e+06"},
+      {kHead + "play_by = \"moves\"\n" + p, "t.lesson:9: 'play_by' = 'moves' is not one of step, move"},
+      {kHead + "play_by = 1\n" + p, "t.lesson:9: 'play_by' must be a string, got an integer"},
+      {kHead + p + "play_by = \"move\"\n", "t.lesson:11: unknown key 'play_by' in [[pane]]"},
       {kHead + "tie_break = \"random\"\n" + p, "t.lesson:9: 'tie_break' = 'random' is not one of larger-g, smaller-g"},
       {kHead + "order = \"UUDR\"\n" + p, "t.lesson:9: 'order': neighbour order must be a permutation"},
       {kHead + "title2 = \"a\nb\"\n" + p, "t.lesson:9: "},

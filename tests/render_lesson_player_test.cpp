@@ -166,3 +166,134 @@ TEST_CASE("a one-pane lesson pauses at its expansion step", "[render][lesson]") 
   CHECK(player.steps(0) == 3);
   CHECK(player.caption().rfind("Find the open cells' f values", 0) == 0);
 }
+
+namespace {
+
+// Where a playback stands: per pane its steps and counters; the caption and pause.
+struct Stand {
+  std::vector<uint64_t> steps, moves, expansions, searches;
+  std::vector<double> cost;
+  std::string caption;
+  int pauseLine = 0;
+  bool operator==(const Stand&) const = default;
+};
+
+Stand standOf(const LessonPlayer& p) {
+  Stand s;
+  for (size_t i = 0; i < p.paneCount(); ++i) {
+    const render::RunCounters& c = p.session(i).counters();
+    s.steps.push_back(p.steps(i));
+    s.moves.push_back(c.moves);
+    s.expansions.push_back(c.expansions);
+    s.searches.push_back(c.searches);
+    s.cost.push_back(c.cost);
+  }
+  s.caption = p.caption();
+  s.pauseLine = p.pauseLine();
+  return s;
+}
+
+// Plays to the end by advance() or by step(), resuming at every pause; the
+// stands at each pause and at the end. `calls` counts advance()/step() calls.
+std::vector<Stand> playThrough(LessonPlayer& p, bool byAdvance, uint64_t& calls) {
+  std::vector<Stand> stands;
+  for (int guard = 0; guard < 1'000'000; ++guard) {
+    if (p.paused()) {
+      stands.push_back(standOf(p));
+      p.resume();
+      continue;
+    }
+    if (p.finished()) break;
+    const uint64_t before = p.totalMoves();
+    if (byAdvance) p.advance();
+    else p.step();
+    ++calls;
+    // An advance that no pause or end cut short has made a move.
+    if (byAdvance && !p.paused() && !p.finished()) REQUIRE(p.totalMoves() > before);
+  }
+  REQUIRE(p.finished());
+  stands.push_back(standOf(p));
+  return stands;
+}
+
+void requireMovesPlaySameAsSteps(Lesson lesson) {
+  lesson.playBy = LessonMoment::Move;
+  LessonPlayer byMove(lesson);
+  lesson.playBy = LessonMoment::Step;
+  LessonPlayer byStep(lesson);
+  uint64_t advances = 0, steps = 0;
+  const std::vector<Stand> moved = playThrough(byMove, true, advances);
+  const std::vector<Stand> stepped = playThrough(byStep, false, steps);
+  REQUIRE(moved.size() > 1);  // a pause at least, and the end
+  REQUIRE(moved.size() == stepped.size());
+  for (size_t k = 0; k < moved.size(); ++k) {
+    INFO("stand " << k << " (pause line " << stepped[k].pauseLine << ")");
+    CHECK(moved[k] == stepped[k]);
+    CHECK(moved[k].caption == stepped[k].caption);
+  }
+  CHECK(byMove.playerSteps() == byStep.playerSteps());
+  // Grouped: fewer lesson steps than expansion steps, and no more than one per move and pause.
+  CHECK(advances < steps);
+  CHECK(advances <= byMove.totalMoves() + moved.size());
+}
+
+}  // namespace
+
+TEST_CASE("a lesson played by move reaches the same moments, captions and pauses as by expansion step",
+          "[render][lesson]") {
+  SECTION("the real-time search lesson (pauses at moves)") {
+    requireMovesPlaySameAsSteps(loadLesson(REPLAN_ASSETS_DIR "/lessons/04-learning-lookahead.lesson"));
+  }
+  SECTION("the wall lesson (changes at moves)") {
+    requireMovesPlaySameAsSteps(loadLesson(REPLAN_ASSETS_DIR "/lessons/02-replan-vs-repair.lesson"));
+  }
+  SECTION("pauses, captions and changes at expansion steps between two moves") {
+    std::istringstream text(R"(
+map_ascii = '''
+....................
+....................
+....................
+'''
+start = [0, 1]
+goal = [19, 1]
+play_by = "move"
+[[pane]]
+planner = "dstar-lite"
+[[pane]]
+planner = "rtaa"
+lookahead = 3
+[[caption]]
+at_step = 5
+text = "five"
+[[change]]
+at_step = 7
+do = ["block 12,0", "block 12,1"]
+[[pause]]
+at_step = 7
+text = "A wall."
+[[pause]]
+at_move = 4
+[[caption]]
+at_step = 30
+text = "thirty"
+)");
+    const Lesson lesson = readLesson(text, "between.lesson", "");
+    REQUIRE(lesson.playBy == LessonMoment::Move);
+    requireMovesPlaySameAsSteps(lesson);
+  }
+}
+
+TEST_CASE("advance() is step() in a lesson played by step", "[render][lesson]") {
+  const Lesson lesson = loadLesson(REPLAN_ASSETS_DIR "/lessons/01-astar-fgh.lesson");
+  REQUIRE(lesson.playBy == LessonMoment::Step);
+  LessonPlayer a(lesson), b(lesson);
+  for (int k = 0; k < 20 && !a.finished(); ++k) {
+    if (a.paused()) {
+      a.resume();
+      b.resume();
+    }
+    a.advance();
+    b.step();
+    REQUIRE(standOf(a) == standOf(b));
+  }
+}

@@ -417,7 +417,7 @@ void Parser::readEvents(const toml::table& root, Lesson& lesson) const {
 Lesson Parser::parse(const toml::table& root) {
   std::set<std::string> known = {"title", "map", "map_ascii", "costs", "start", "goal", "world", "sensor",
                                  "connectivity", "tie_break", "heuristic", "order", "replan", "max_moves", "speed",
-                                 "pane", "change", "caption", "pause"};
+                                 "play_by", "pane", "change", "caption", "pause"};
   onlyKeys(root, known, "");
   Lesson lesson;
   lesson.file = name_;
@@ -439,6 +439,8 @@ Lesson Parser::parse(const toml::table& root) {
   if (const toml::node* n = root.get("max_moves"))
     lesson.navigation.maxMoves = static_cast<uint64_t>(integer(*n, "max_moves", 1, static_cast<int64_t>(kMaxMoment)));
   if (const toml::node* n = root.get("speed")) lesson.speed = number(*n, "speed", kMinLessonSpeed, kMaxLessonSpeed);
+  if (const toml::node* n = root.get("play_by"))
+    lesson.playBy = choice(*n, "play_by", {"step", "move"}) == "move" ? LessonMoment::Move : LessonMoment::Step;
   readPanes(root, searchOptions(root, SearchOptions{}), lesson);
   readEvents(root, lesson);
   return lesson;
@@ -495,7 +497,9 @@ std::string lessonSummary(const Lesson& lesson) {
   if (!lesson.costsPath.empty()) out << ", costs " << lesson.costsPath;
   out << "\nstart " << pointText(lesson.start) << ", goal " << pointText(lesson.goal) << '\n';
   out << "world: " << (lesson.navigation.knownWorld ? "known" : "unknown") << ", sensor "
-      << lesson.navigation.sensorRadius << ", speed " << lesson.speed << " steps/s\n";
+      << lesson.navigation.sensorRadius << ", played by "
+      << (lesson.playBy == LessonMoment::Move ? "move, speed " : "step, speed ") << lesson.speed
+      << (lesson.playBy == LessonMoment::Move ? " moves/s\n" : " steps/s\n");
   for (size_t i = 0; i < lesson.panes.size(); ++i) {
     const LessonPane& p = lesson.panes[i];
     out << "pane " << i + 1 << ": " << p.planner << " (tie-break "

@@ -133,7 +133,7 @@ int run(const Args& args) {
     if (*videoFormat == video::Format::Gif && fps > video::VideoWriter::kMaxGifFps)
       throw ArgError("--fps " + std::to_string(fps) + ": a GIF plays at most " +
                      std::to_string(video::VideoWriter::kMaxGifFps) + " frames/s (its delays are in 1/100 s)");
-  } else if (lesson && videoFormat) {  // a lesson's video plays at the lesson's speed (one frame per step)
+  } else if (lesson && videoFormat) {  // a lesson's video plays at the lesson's speed (one frame per lesson step)
     const int most = *videoFormat == video::Format::Gif ? video::VideoWriter::kMaxGifFps : video::VideoWriter::kMaxFps;
     fps = static_cast<int>(std::clamp(std::lround(lesson->speed), static_cast<long>(video::VideoWriter::kMinFps),
                                       static_cast<long>(most)));
@@ -243,7 +243,8 @@ int run(const Args& args) {
       emit();
     }
   };
-  // A lesson: one tick = one LessonPlayer::step() over `ps`; a frame every
+  // A lesson: one tick = one LessonPlayer::advance() over `ps` (an expansion
+  // step or, with play_by = "move", an agent move); a frame every
   // --every ticks and at every pause, held for --pause-frames frames (the
   // pause's own frame included), then the export resumes.
   auto playLesson = [&](std::vector<std::unique_ptr<headless::NavPane>>& ps, const FrameFn& frame) {
@@ -266,7 +267,7 @@ int run(const Args& args) {
     if (maxFrames > 1) emit(player.paused());
     holdPause();
     while (!player.finished()) {
-      player.step();
+      player.advance();
       ++ticks;
       ++ticksSinceFrame;
       const bool atPause = player.paused();
@@ -384,9 +385,10 @@ int cmdRender(int argc, char** argv) {
   addCostsOption(args);
   addSearchOptions(args);
   args.note("With --lesson, one frame per lesson step (every pane that is not held at a pause makes one expansion "
-            "step, see render/lesson_player.h), every --every steps and at every pause; the map, planner and run "
+            "step; with the lesson's play_by = \"move\", steps until some agent has moved: one frame per move; see "
+            "render/lesson_player.h), every --every lesson steps and at every pause; the map, planner and run "
             "options come from the lesson and may not be given. A lesson's video plays at the lesson's speed "
-            "(--fps = speed steps/s, within the format's range) unless --fps is given.");
+            "(--fps = speed lesson steps/s, within the format's range) unless --fps is given.");
   args.note("Without --map, `replan-cli render --out frames` exports the demo: D* Lite walking into two walls it "
             "could not see and repairing its plan; `--out run.mp4` (or .webm, .gif) makes it one video file.\nPrints "
             "the number of frames and their folder or file on stdout; per planner outcome and frames/s on stderr, and "

@@ -178,8 +178,8 @@ void RunScheduler::advance(int steps, bool narrate) {
   const Granularity g = runToEnd_ ? Granularity::Move : granularity_;
   for (auto& r : runs_) r->setNarrate(narrate);
   for (int i = 0; i < steps; ++i) {
-    if (player_) {  // one lesson step; a pause stops the playback
-      player_->step();
+    if (player_) {  // one lesson step (by the lesson's play_by); a pause stops the playback
+      player_->advance();
       noteLessonPause();
       if (player_->paused() || player_->finished()) break;
       continue;
@@ -273,7 +273,7 @@ void RunScheduler::startLessonRuns() {
 void RunScheduler::stepLesson() {
   if (!player_) return;
   if (player_->paused()) resumeLesson();
-  player_->step();
+  player_->advance();
   noteLessonPause();
 }
 

@@ -17,7 +17,8 @@
 //   order = "ULDR"               # optional (also per pane)
 //   replan = "when-invalidated"  # or "every-change"
 //   max_moves = 500              # optional
-//   speed = 8                    # steps per second
+//   speed = 8                    # lesson steps per second
+//   play_by = "step"             # a lesson step is one expansion step; "move": one agent move
 //
 //   [[pane]]                     # 1 to 4 panes, side by side
 //   planner = "rtaa"             # a registry id
@@ -39,6 +40,11 @@
 // first); at_step = N is after N expansion steps of the run, the GUI's Step
 // (Navigator::stepExpansion: until the planner expands once more or the
 // agent moves once more).
+// play_by says what one lesson step of playback is (what `speed` counts and
+// what the GUI's Step and each exported frame show): "step", one expansion
+// step of every pane, or "move", expansion steps until some pane's agent has
+// moved (or a pause or the end comes first). It only groups the steps: the
+// moments above, and so every event, are the same either way.
 // Every problem (TOML syntax, an unknown key, a wrong type, a value out of
 // range, a planner or parameter the registry does not know, a cell outside
 // the map or blocked) is a MapError "file:line: reason"; the file is read
@@ -96,7 +102,9 @@ struct Lesson {
   std::string costsPath;  // the resolved costs file; "" if none
   std::vector<LessonPane> panes;  // 1..kMaxLessonPanes
   NavigatorOptions navigation;
-  double speed = 20.0;  // steps per second
+  double speed = 20.0;  // lesson steps per second
+  // What one lesson step is: Step = one expansion step, Move = one agent move.
+  LessonMoment playBy = LessonMoment::Step;
   // Sorted by moment (all at_move events first), then `at`, then file order.
   std::vector<LessonEvent> timeline;
 

@@ -24,6 +24,11 @@
 //     playback until resume(), and the events after it (also those at the
 //     same moment) are handed out by resume().
 // Events at moment 0 are due on construction (a pause at 0 pauses at once).
+//
+// advance() is one lesson step as the lesson's play_by says: one step(), or
+// (play_by = "move") step() until some pane's agent has moved, the playback
+// pauses or every run has ended. It only groups step() calls, so events,
+// pauses and captions come at the same moments either way.
 #pragma once
 
 #include <functional>
@@ -58,7 +63,8 @@ class LessonPlayer {
   // pane's planner and options, the lesson's navigation and its at_move changes.
   static std::unique_ptr<RunSession> makeSession(const Lesson& lesson, size_t i);
 
-  void step();    // the rule above
+  void step();     // the rule above
+  void advance();  // one lesson step: step(), or steps until a move (play_by)
   void resume();  // leaves a pause; the next step() goes on
   bool paused() const { return paused_; }
   // Every pane's run has ended (and so has the timeline).
@@ -76,6 +82,7 @@ class LessonPlayer {
   // its at_move refusals are session(i).refused().
   const std::vector<WorldChange>& refusedAtStep(size_t i) const { return panes_[i].refused; }
   uint64_t playerSteps() const { return playerSteps_; }  // step() calls that did something
+  uint64_t totalMoves() const;  // the moves of every pane's agent, added up
 
  private:
   struct PaneState {
