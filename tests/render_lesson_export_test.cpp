@@ -1,10 +1,11 @@
 // replan-cli render --lesson: the frames of a shipped lesson (one per lesson
-// step, pauses held for --pause-frames, the caption strip over the panes),
+// step: an expansion step, or a move with play_by = "move"; pauses held for --pause-frames, the caption strip over the panes),
 // and a bad lesson is exit 2 with FILE:LINE.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <set>
 #include <string>
@@ -29,8 +30,8 @@ size_t frameCount(const fs::path& dir) {
   return n;
 }
 
-// The frames the export's rule gives (every step a frame, a pause P frames,
-// the final state once more unless the last step already drew it).
+// The frames the export's rule gives (every lesson step, advance(), a frame,
+// a pause P frames, the final state once more unless the last step drew it).
 uint64_t expectedFrames(const replan::Lesson& lesson, uint64_t pauseFrames, int* pauses) {
   replan::render::LessonPlayer player(lesson);
   uint64_t frames = 1;
@@ -43,7 +44,7 @@ uint64_t expectedFrames(const replan::Lesson& lesson, uint64_t pauseFrames, int*
   };
   hold();
   while (!player.finished()) {
-    player.step();
+    player.advance();
     lastDrawn = !player.finished() || player.paused();
     frames += lastDrawn;
     hold();
@@ -77,6 +78,42 @@ TEST_CASE("render --lesson exports one frame per lesson step and holds the pause
       colours.insert(static_cast<uint32_t>(px[i]) << 16 | static_cast<uint32_t>(px[i + 1]) << 8 | px[i + 2]);
     }
   CHECK(colours.size() > 2);
+}
+
+TEST_CASE("render --lesson of a lesson played by move exports one frame per move", "[render][lesson]") {
+  // The wall lesson (two panes) played by move: play_by on line 1.
+  std::ifstream in(kLessons + "02-replan-vs-repair.lesson");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path file = scratch() / "by-move.lesson";
+  std::ofstream(file) << "play_by = \"move\"\n" << text;
+  const replan::Lesson lesson = replan::loadLesson(file.string());
+  REQUIRE(lesson.playBy == replan::LessonMoment::Move);
+  int pauses = 0;
+  const uint64_t expected = expectedFrames(lesson, 2, &pauses);
+  REQUIRE(pauses == 2);
+  // By the player: one frame first, one per advance() (each a move, a pause
+  // or the end), and a pause's frame held once more (--pause-frames 2).
+  replan::render::LessonPlayer player(lesson);
+  uint64_t advances = 0;
+  while (!player.finished()) {
+    if (player.paused()) player.resume();
+    const uint64_t before = player.totalMoves();
+    player.advance();
+    ++advances;
+    REQUIRE((player.totalMoves() > before || player.paused() || player.finished()));
+  }
+  CHECK(expected == 1 + advances + static_cast<uint64_t>(pauses));
+  replan::Lesson bySteps = lesson;
+  bySteps.playBy = replan::LessonMoment::Step;
+  int stepPauses = 0;
+  CHECK(expected < expectedFrames(bySteps, 2, &stepPauses));  // fewer frames than one per expansion step
+
+  const fs::path dir = scratch() / "by-move";
+  const Run r = cli({"render", "--lesson", file.string(), "--out", dir.string(), "--size", "160x120", "--pause-frames", "2"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(frameCount(dir) == expected);
+  CHECK(r.out.find("wrote " + std::to_string(expected) + " frames") != std::string::npos);
 }
 
 TEST_CASE("render --lesson to a video plays at the lesson's speed, a pause held one second", "[render][lesson]") {
