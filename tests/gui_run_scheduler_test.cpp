@@ -182,3 +182,31 @@ TEST_CASE("scheduler: a lesson's refused changes are told in the pane's log and 
     CHECK(std::count(s.run(0).log().begin(), s.run(0).log().end(), told) == 1);
   }
 }
+
+TEST_CASE("scheduler: a lesson played by move steps and plays one agent move at a time", "[gui][scheduler][lesson]") {
+  Document doc;
+  Heard heard;
+  RunScheduler s = makeScheduler(doc, heard);
+  auto lesson = std::make_unique<replan::Lesson>(replan::loadLesson(REPLAN_ASSETS_DIR "/lessons/04-learning-lookahead.lesson"));
+  REQUIRE(lesson->playBy == replan::LessonMoment::Move);
+  doc.grid = lesson->world;
+  doc.start = lesson->start;
+  doc.goal = lesson->goal;
+  s.openLesson(std::move(lesson));
+  s.pause();
+  REQUIRE(s.player() != nullptr);
+  // Step (by expansion, the GUI's default) is one lesson step: a move, made of several expansion steps.
+  for (int k = 0; k < 3; ++k) {
+    const uint64_t moves = s.player()->totalMoves(), steps = s.player()->playerSteps();
+    s.stepOnce(Granularity::Expansion);
+    CHECK(s.player()->totalMoves() > moves);
+    CHECK(s.player()->playerSteps() > steps);
+  }
+  // Playing: speed lesson steps a second, each at least one move.
+  const uint64_t moves = s.player()->totalMoves(), steps = s.player()->playerSteps();
+  s.play();
+  for (int frame = 0; frame < 30; ++frame) s.tick(1.0f / 60, 4.0f);  // half a second at 4 moves/s: 2 lesson steps
+  CHECK(s.player()->totalMoves() >= moves + 2);
+  CHECK(s.player()->playerSteps() >= steps + 4);  // lookahead 1: an expansion, then a move
+  CHECK(heard.errors.empty());
+}
