@@ -192,9 +192,11 @@ TEST_CASE("scheduler: a lesson played by move steps and plays one agent move at 
   doc.grid = lesson->world;
   doc.start = lesson->start;
   doc.goal = lesson->goal;
+  CHECK(std::string(s.stepUnit()) == "steps");
   s.openLesson(std::move(lesson));
   s.pause();
   REQUIRE(s.player() != nullptr);
+  CHECK(std::string(s.stepUnit()) == "moves");  // the speed slider's unit
   // Step (by expansion, the GUI's default) is one lesson step: a move, made of several expansion steps.
   for (int k = 0; k < 3; ++k) {
     const uint64_t moves = s.player()->totalMoves(), steps = s.player()->playerSteps();

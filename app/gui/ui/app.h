@@ -106,6 +106,7 @@ class App {
   // Steps per second: the saved setting, or an open lesson's own speed
   // (which the slider and the keys then change, not the saved one).
   float speed() const { return scheduler_.lessonSpeed().value_or(settings_.speed); }
+  const char* stepUnit() const { return scheduler_.stepUnit(); }  // "steps", or "moves" in a lesson played by move
   void setSpeed(float stepsPerSecond);
   // The , and . keys: the speed times `factor`, within the slider's range.
   void scaleSpeed(float factor);

@@ -139,7 +139,7 @@ void App::zoomCentre(float factor) {
 void App::scaleSpeed(float factor) {
   setSpeed(std::clamp(speed() * factor, kMinSpeed, kMaxSpeed));
   char text[64];
-  std::snprintf(text, sizeof text, "speed: %.0f steps/s", static_cast<double>(speed()));
+  std::snprintf(text, sizeof text, "speed: %.0f %s/s", static_cast<double>(speed()), stepUnit());
   setMessage(text);
 }
 

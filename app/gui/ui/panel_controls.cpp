@@ -173,7 +173,8 @@ void drawRunSection(App& app) {
     }
   }
   float stepsPerSecond = app.speed();
-  if (ImGui::SliderFloat("Speed", &stepsPerSecond, App::kMinSpeed, App::kMaxSpeed, "%.0f steps/s", ImGuiSliderFlags_Logarithmic))
+  const std::string unit = std::string("%.0f ") + app.stepUnit() + "/s";
+  if (ImGui::SliderFloat("Speed", &stepsPerSecond, App::kMinSpeed, App::kMaxSpeed, unit.c_str(), ImGuiSliderFlags_Logarithmic))
     app.setSpeed(stepsPerSecond);
   helpMarker("From one step per second to thousands per frame; big runs are spread over frames. "
              "The , and . keys halve and double it.");

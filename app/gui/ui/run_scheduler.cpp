@@ -179,7 +179,7 @@ void RunScheduler::advance(int steps, bool narrate) {
   for (auto& r : runs_) r->setNarrate(narrate);
   for (int i = 0; i < steps; ++i) {
     if (player_) {  // one lesson step (by the lesson's play_by); a pause stops the playback
-      player_->advance();
+      advanceLesson();
       noteLessonPause();
       if (player_->paused() || player_->finished()) break;
       continue;
@@ -259,11 +259,7 @@ void RunScheduler::startLessonRuns() {
     sessions.push_back(r.lessonSession());
   }
   render::LessonPlayer::Driver driver;
-  driver.step = [this](size_t i) {
-    RunController& r = *runs_[i];
-    r.beginTick();
-    r.step(Granularity::Expansion);
-  };
+  driver.step = [this](size_t i) { runs_[i]->step(Granularity::Expansion); };
   driver.done = [this](size_t i) { return runs_[i]->done(); };
   player_ = std::make_unique<render::LessonPlayer>(std::move(played), std::move(sessions), std::move(driver));
   refusalsNoted_.assign(runs_.size(), {});
@@ -273,8 +269,15 @@ void RunScheduler::startLessonRuns() {
 void RunScheduler::stepLesson() {
   if (!player_) return;
   if (player_->paused()) resumeLesson();
-  player_->advance();
+  advanceLesson();
   noteLessonPause();
+}
+
+void RunScheduler::advanceLesson() {
+  // Highlight what this lesson step changed: one expansion step, or with
+  // play_by = "move" every expansion of the move.
+  for (auto& r : runs_) r->beginTick();
+  player_->advance();
 }
 
 void RunScheduler::resumeLesson() {

@@ -54,7 +54,8 @@ class RunScheduler {
   bool runningToEnd() const { return runToEnd_; }
   bool anyActive() const;
   bool allDone() const;
-  // One frame's worth of steps at `stepsPerSecond` after `dt` seconds.
+  // One frame's worth of steps at `stepsPerSecond` after `dt` seconds (a
+  // lesson's steps are its own: expansion steps, or moves with play_by = "move").
   void tick(float dt, float stepsPerSecond);
   // The document's start and/or goal moved mid-run: the runs follow, and one
   // that cannot starts over. True if one started over.
@@ -67,6 +68,8 @@ class RunScheduler {
   // A lesson's own speed (steps per second) while it is open; the speed
   // slider changes this one then, and the saved setting stays as it was.
   std::optional<float> lessonSpeed() const { return lesson_ ? lessonSpeed_ : std::nullopt; }
+  // What one step is: "steps" (expansion steps), or "moves" in a lesson played by move.
+  const char* stepUnit() const { return lesson_ && lesson_->playBy == LessonMoment::Move ? "moves" : "steps"; }
   void setLessonSpeed(float stepsPerSecond) { lessonSpeed_ = stepsPerSecond; }
   const StepPacer& pacer() const { return pacer_; }
   StepPacer& pacer() { return pacer_; }
@@ -85,7 +88,8 @@ class RunScheduler {
   void startRuns();
   void startLessonRuns();
   void advance(int steps, bool narrate);
-  void stepLesson();  // one LessonPlayer::step (a pause is left first)
+  void stepLesson();     // one lesson step (a pause is left first)
+  void advanceLesson();  // LessonPlayer::advance: one expansion step, or one move (play_by)
   void resumeLesson();
   void noteLessonPause();  // a pause reached: playback stops, the status line says so
   // Scripted changes a pane's navigator refused since the last call (the
