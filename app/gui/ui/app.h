@@ -246,13 +246,24 @@ class App {
   };
   enum class Drag : uint8_t { None, Paint, Erase, MoveStart, MoveGoal, Pan };
 
-  // app.cpp: runs, edits, files
+  // app.cpp: the panes, run options, messages, drawing style
   bool anyActive() const { return scheduler_.anyActive(); }
   bool allDone() const { return scheduler_.allDone(); }
   // One PaneView per pane of the scheduler (a removed pane's texture is released).
   void syncPaneViews();
   const PaneView& paneView(int i) const { return *views_[static_cast<size_t>(i)]; }
   PaneView& paneView(int i) { return *views_[static_cast<size_t>(i)]; }
+  void noteAll(const std::string& line) { scheduler_.noteAll(line); }
+  void setMessage(std::string m);      // the status line only
+  void inform(std::string m);          // status line and Messages
+  void reportError(std::string m);     // status line, Messages and stderr, in full
+  void applyRunConfig(const std::function<void(RunConfig&)>& change);
+  render::GridScene sceneFor(int pane) const;
+  render::DrawStyle drawStyle() const;
+  Notes notes();  // the status line, Messages and stderr, for the parts
+  void applyStyle();
+
+  // app_edit.cpp
   void endStroke();
   void moveEndpoint(bool isStart, Point to);
   // Tells the active runs that doc_'s start and/or goal moved (mid-run).
@@ -261,19 +272,13 @@ class App {
   // `costs`: the new terrain letters table, undone with the grid.
   void replaceGrid(Grid g, Point start, Point goal, const std::string& label,
                    const std::optional<TerrainCosts>& costs = std::nullopt);
-  void noteAll(const std::string& line) { scheduler_.noteAll(line); }
-  void setMessage(std::string m);      // the status line only
-  void inform(std::string m);          // status line and Messages
-  void reportError(std::string m);     // status line, Messages and stderr, in full
-  void applyRunConfig(const std::function<void(RunConfig&)>& change);
-  render::GridScene sceneFor(int pane) const;
-  render::DrawStyle drawStyle() const;
+  void markEdited() { editor_.markEdited(); }
+  void noteDroppedHistory() { editor_.noteDroppedHistory(); }
+
+  // app_capture.cpp
   void captureRecordingFrame();
   void writePanesPng(const std::string& path);  // throws on failure
   std::vector<uint8_t> capturePanes(int& width, int& height);  // RGBA of what writePanesPng writes
-  void markEdited() { editor_.markEdited(); }
-  Notes notes();  // the status line, Messages and stderr, for the parts
-  void noteDroppedHistory() { editor_.noteDroppedHistory(); }
 
   // app_files.cpp
   enum class Pending : uint8_t { None, Quit, Open };  // what waits for the unsaved changes to be dealt with
@@ -303,8 +308,6 @@ class App {
   void handleShortcuts();
   void openFileDialogForMap();
   void zoomCentre(float factor);
-
-  void applyStyle();
 
   AppOptions options_;
   std::string configDir_;
