@@ -17,12 +17,18 @@ float textWidth(const DrawStyle& st, const std::string& s) {
   return uiFontOf(st)->CalcTextSizeA(st.uiFontSize, FLT_MAX, 0.0f, s.c_str()).x;
 }
 
-std::string countersText(const Counters& c, bool compact) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, compact ? "exp %llu  srch %llu  mv %llu  cost %s" : "exp %llu   searches %llu   moves %llu   cost %s",
-                static_cast<unsigned long long>(c.expansions), static_cast<unsigned long long>(c.searches),
-                static_cast<unsigned long long>(c.moves), formatValue(c.cost).c_str());
-  return buf;
+// The counters in the title bar: at `level` 0 in full, 1 with short labels,
+// 2..4 dropping cost, moves and searches (the comparison table has them all).
+std::string countersText(const Counters& c, int level) {
+  const auto n = [](uint64_t v) { return std::to_string(v); };
+  if (level == 0)
+    return "exp " + n(c.expansions) + "   searches " + n(c.searches) + "   moves " + n(c.moves) + "   cost " +
+           formatValue(c.cost);
+  std::string t = "exp " + n(c.expansions);
+  if (level <= 3) t += "  srch " + n(c.searches);
+  if (level <= 2) t += "  mv " + n(c.moves);
+  if (level <= 1) t += "  cost " + formatValue(c.cost);
+  return t;
 }
 
 }  // namespace
@@ -53,11 +59,18 @@ PaneResult drawPane(ImDrawList* dl, const Rect& pane, const GridScene& scene, co
   }
   const float statusW = scene.status.empty() ? 0.0f : textWidth(st, scene.status) + 14.0f;
   if (scene.counters) {
-    // Shorter labels when the pane is narrow, so the status stays visible.
-    std::string c = countersText(*scene.counters, false);
-    if (x + textWidth(st, c) + statusW > pane.max.x - 8.0f) c = countersText(*scene.counters, true);
-    dl->AddText(font, st.uiFontSize, {x, ty}, th.textMuted, c.c_str());
-    x += textWidth(st, c) + 14.0f;
+    // Shorter labels, then fewer counters, when the pane is narrow, so the
+    // status stays visible; none when not even the expansions fit.
+    std::string c;
+    for (int level = 0; level <= 4; ++level) {
+      c = countersText(*scene.counters, level);
+      if (x + textWidth(st, c) + statusW <= pane.max.x - 8.0f) break;
+      if (level == 4) c.clear();
+    }
+    if (!c.empty()) {
+      dl->AddText(font, st.uiFontSize, {x, ty}, th.textMuted, c.c_str());
+      x += textWidth(st, c) + 14.0f;
+    }
   }
   if (!scene.status.empty()) {
     // Right-aligned, unless that would overlap the counters.

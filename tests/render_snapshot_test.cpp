@@ -295,3 +295,33 @@ TEST_CASE("snapshot comparison fails when one number in one cell changes", "[ren
   CHECK(c.differing > 2 * golden::kMaxDiffering);
   REQUIRE_FALSE(c.passed());
 }
+
+TEST_CASE("a narrow pane keeps its status in the title bar: counters shorten, then drop", "[render]") {
+  Grid grid(8, 8);
+  render::GridScene scene;
+  scene.world = &grid;
+  scene.start = Point{1, 6};
+  scene.goal = Point{6, 1};
+  scene.title = "Forward A*";
+  scene.status = "repairing";
+  scene.counters = render::Counters{123456, 789, 4321, 98765.0};
+  for (const int width : {256, 200, 150}) {
+    INFO("pane width " << width);
+    auto gl = makeContext(width, 120);
+    const render::DrawStyle st = styleFor(*gl);
+    const golden::Image im = draw(*gl, {&scene}, st);
+    // Pixels of the status colour where the right-aligned status sits, at the
+    // title bar's right end (dark theme: the counters are drawn darker, muted).
+    const int threshold = (int(st.theme.text & 0xff) + int(st.theme.textMuted & 0xff)) / 2;
+    REQUIRE(int(st.theme.text & 0xff) > int(st.theme.textMuted & 0xff) + 40);
+    const int statusW = static_cast<int>(st.uiFont->CalcTextSizeA(st.uiFontSize, 1e9f, 0.0f, "repairing").x);
+    int n = 0;
+    for (int y = 0; y < static_cast<int>(render::paneTitleHeight(st)); ++y)
+      for (int x = width - 8 - statusW; x < width - 8; ++x) {
+        const uint8_t* p = &im.rgba[(static_cast<size_t>(y) * static_cast<size_t>(im.width) + static_cast<size_t>(x)) * 4];
+        if (p[0] > threshold) ++n;  // brighter than any muted counter pixel: the status
+      }
+    if (n <= 20) replan::headless::writePng(golden::outputPath("narrow_status.actual.png"), im.rgba.data(), im.width, im.height);
+    CHECK(n > 20);
+  }
+}
