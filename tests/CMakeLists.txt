@@ -9,6 +9,25 @@ if(REPLAN_SANITIZE)
   target_compile_options(replan_test_main PRIVATE -fno-sanitize=all -g0)
 endif()
 
+# One precompiled header for every test executable: Catch2's header and what
+# most test files include cost each file ~1.3 s to parse, about a third of a
+# small test's compile. Built once here, reused by each test target below
+# (and in render.cmake, gui.cmake, bench.cmake); same flags as the tests.
+add_library(replan_test_pch OBJECT support/test_pch.cpp)
+target_link_libraries(replan_test_pch PRIVATE replan_core Catch2::Catch2)
+target_precompile_headers(replan_test_pch PRIVATE
+  <catch2/catch.hpp> <algorithm> <cmath> <filesystem> <fstream> <map> <memory> <set> <sstream> <string> <vector>
+  <replan/registry.h> <replan/generators.h> <replan/map_io.h> <replan/navigator.h>)
+# GCC 12 loses the system-header status of headers read back from a PCH, so the
+# -Warray-bounds false positives inside libstdc++ (std::string's operator+) that a
+# plain compile keeps quiet would be printed for test code.
+function(replan_use_test_pch target)
+  target_precompile_headers(${target} REUSE_FROM replan_test_pch)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-array-bounds)
+  endif()
+endfunction()
+
 # One executable per test file so a failing build in one area does not hide
 # the others; every TEST_CASE becomes its own ctest test.
 file(GLOB REPLAN_CORE_TESTS CONFIGURE_DEPENDS core_*.cpp)
@@ -20,6 +39,7 @@ foreach(src ${REPLAN_CORE_TESTS})
   add_executable(${name} ${src} $<TARGET_OBJECTS:replan_test_main>)
   target_include_directories(${name} PRIVATE support)
   target_link_libraries(${name} PRIVATE replan_core Catch2::Catch2)
+  replan_use_test_pch(${name})
   target_compile_definitions(${name} PRIVATE
     REPLAN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
     REPLAN_CLI="$<TARGET_FILE:replan-cli>")

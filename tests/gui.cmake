@@ -8,6 +8,7 @@ if(TARGET replan_ui AND TARGET replan_headless)
     add_executable(${name} ${src} $<TARGET_OBJECTS:replan_test_main>)
     target_include_directories(${name} PRIVATE support ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name} PRIVATE replan_ui replan_headless Catch2::Catch2)
+    replan_use_test_pch(${name})
     target_compile_definitions(${name} PRIVATE
       REPLAN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
       REPLAN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/gui_output")
