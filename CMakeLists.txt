@@ -59,6 +59,15 @@ if(REPLAN_FUZZ)
   include(tests/fuzz/fuzz.cmake)
   return()
 endif()
+if(REPLAN_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # The fuzz targets also build from the sanitized core (scripts/test.sh fuzzes
+  # with these instead of compiling core a third time): the file readers carry
+  # libFuzzer's coverage here; the planners, which no fuzz input reaches, and the
+  # tests' hot loops stay without it (the ASan runtime has no-op coverage hooks).
+  set_source_files_properties(core/src/lesson.cpp core/src/line_reader.cpp core/src/map_io.cpp
+    core/src/terrain_costs.cpp core/src/world_changes.cpp PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  include(tests/fuzz/fuzz.cmake)
+endif()
 
 add_subdirectory(app)
 

@@ -3,7 +3,8 @@
 # each for ${FUZZ_SECONDS:-30} s, all four at once, on a copy of its seed
 # corpus (tests/fuzz/corpus stays untouched). Fails on any crash, leak, timeout
 # or out-of-memory input; the reproducer is left in <build>/fuzz-artifacts/<target>/.
-# FUZZ_BUILD_ONLY=1: build, do not run.
+# FUZZ_BUILD_ONLY=1: build, do not run. FUZZ_PREBUILT=1: run the targets already
+# built in BUILD_DIR (scripts/test.sh: the sanitizer build, scripts/test-sanitize.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -15,12 +16,18 @@ for tool in clang clang++; do
   command -v "$tool" >/dev/null || { echo "fuzz-smoke: $tool not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
 done
 
-cmake -S . -B "$build_dir" -DREPLAN_FUZZ=ON -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
-if ! cmake --build "$build_dir" -j"$jobs" --target fuzz_map fuzz_scen fuzz_changes fuzz_lesson >"$build_dir/fuzz-build.log" 2>&1; then
-  tail -n 40 "$build_dir/fuzz-build.log" >&2
-  echo "fuzz-smoke: build failed (full log: $build_dir/fuzz-build.log)" >&2
-  exit 1
+if [ -n "${FUZZ_PREBUILT:-}" ]; then
+  for name in map scen changes lesson; do
+    [ -x "$build_dir/fuzz_$name" ] || { echo "fuzz-smoke: $build_dir/fuzz_$name not built" >&2; exit 1; }
+  done
+else
+  cmake -S . -B "$build_dir" -DREPLAN_FUZZ=ON -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+  if ! cmake --build "$build_dir" -j"$jobs" --target fuzz_map fuzz_scen fuzz_changes fuzz_lesson >"$build_dir/fuzz-build.log" 2>&1; then
+    tail -n 40 "$build_dir/fuzz-build.log" >&2
+    echo "fuzz-smoke: build failed (full log: $build_dir/fuzz-build.log)" >&2
+    exit 1
+  fi
 fi
 [ -z "${FUZZ_BUILD_ONLY:-}" ] || exit 0
 

@@ -2,6 +2,7 @@
 # Builds the core/CLI tests with AddressSanitizer + UndefinedBehaviorSanitizer
 # (-DREPLAN_SANITIZE=ON, no GUI) into ${BUILD_DIR:-build-asan} and runs ctest.
 # Any sanitizer report aborts the test that made it, so the run fails.
+# SANITIZE_BUILD_ONLY=1: build, do not run (scripts/test.sh builds it early).
 #
 # clang at -O1 with line tables only: a third of the build time of g++ -O2 -g
 # and faster tests; reports still name file:line. Random-case tests run
@@ -30,11 +31,16 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DREPLAN_SANITIZE=O
 # The core, map-file, navigator and CLI tests (label "core", one target for all
 # of them); the OSMesa render and GUI tests run in the Release suite only
 # (llvmpipe under ASan is slow and its leaks are not ours).
-if ! cmake --build "$build_dir" -j"$jobs" --target replan_core_tests >"$build_dir/sanitize-build.log" 2>&1; then
+# Then the libFuzzer targets on the same core (replan_fuzz_targets: scripts/test.sh
+# runs them with FUZZ_PREBUILT=1 scripts/fuzz-smoke.sh); a second call, since make
+# would build two --target goals one after the other anyway.
+if ! { cmake --build "$build_dir" -j"$jobs" --target replan_core_tests &&
+  cmake --build "$build_dir" -j"$jobs" --target replan_fuzz_targets; } >"$build_dir/sanitize-build.log" 2>&1; then
   tail -n 40 "$build_dir/sanitize-build.log" >&2
   echo "test-sanitize: build failed (full log: $build_dir/sanitize-build.log)" >&2
   exit 1
 fi
+[ -z "${SANITIZE_BUILD_ONLY:-}" ] || exit 0
 
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"

@@ -3,20 +3,23 @@
 #   1. the Release build's ctest suite (core, CLI, render snapshots, GUI under Xvfb)
 #   2. the core/CLI tests built with AddressSanitizer + UndefinedBehaviorSanitizer
 #      (fewer random cases: REPLAN_TEST_SCALE, see scripts/test-sanitize.sh)
-#   3. a short libFuzzer run of each file reader (FUZZ_SECONDS, default 15; all three at once)
+#   3. a short libFuzzer run of each file reader (FUZZ_SECONDS, default 15; all four at once),
+#      the fuzz targets built in step 2's build on the same sanitized core
 # and closes with one "N passed, N failed" line over all of them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 logs=$(mktemp -d)
-fuzz_dir=${FUZZ_BUILD_DIR:-build-fuzz}
+asan_dir=${ASAN_BUILD_DIR:-build-asan}
 
-# The fuzz build (clang, core library only) needs nothing from the other steps:
-# it runs beside the Release build on one job, in the cycles that build leaves
-# idle (links, its last files), and the fuzz step then finds it done.
-FUZZ_BUILD_ONLY=1 JOBS=1 BUILD_DIR=$fuzz_dir setsid scripts/fuzz-smoke.sh >"$logs/fuzz-build.log" 2>&1 &
-fuzz_build=$!
-trap '[ -z "$fuzz_build" ] || kill -- -"$fuzz_build" 2>/dev/null; rm -rf "$logs"' EXIT
+# The sanitizer build (clang: core/CLI tests and the fuzz targets) needs nothing
+# from the Release build: it starts beside it at low priority and takes the
+# cycles the Release build and its tests leave idle (links, the last files,
+# tests waiting on fsync, child processes or Xvfb); its step then finds it done
+# or nearly.
+SANITIZE_BUILD_ONLY=1 BUILD_DIR=$asan_dir setsid nice -n 10 scripts/test-sanitize.sh >"$logs/sanitize-build.log" 2>&1 &
+asan_build=$!
+trap '[ -z "$asan_build" ] || kill -- -"$asan_build" 2>/dev/null; rm -rf "$logs"' EXIT
 
 failed_steps=()
 run_step() {  # name, command...
@@ -33,12 +36,14 @@ release_tests() {
   ctest --output-on-failure -j"$(nproc)" --timeout 600
 }
 run_step release release_tests
-# BUILD_DIR names the Release build only; the other two have their own.
-BUILD_DIR=${ASAN_BUILD_DIR:-build-asan} run_step sanitize scripts/test-sanitize.sh
-# A failed background build is rebuilt, and reported, by fuzz-smoke.sh itself.
-wait "$fuzz_build" || true
-fuzz_build=""
-BUILD_DIR=$fuzz_dir FUZZ_SECONDS=${FUZZ_SECONDS:-15} run_step fuzz scripts/fuzz-smoke.sh
+# A failed background build is built again, and reported, by the step itself.
+start=$SECONDS
+wait "$asan_build" || true
+asan_build=""
+echo "== (waited $((SECONDS - start)) s for the sanitizer build)" >&2
+# BUILD_DIR names the Release build only; the sanitizer build has its own.
+BUILD_DIR=$asan_dir run_step sanitize scripts/test-sanitize.sh
+BUILD_DIR=$asan_dir FUZZ_PREBUILT=1 FUZZ_SECONDS=${FUZZ_SECONDS:-15} run_step fuzz scripts/fuzz-smoke.sh
 
 # ctest prints "N% tests passed, F tests failed out of T"; each clean fuzz target counts as one test.
 passed=0

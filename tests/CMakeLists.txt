@@ -19,12 +19,12 @@ target_precompile_headers(replan_test_pch PRIVATE
   <catch2/catch.hpp> <algorithm> <cmath> <filesystem> <fstream> <map> <memory> <set> <sstream> <string> <vector>
   <replan/registry.h> <replan/generators.h> <replan/map_io.h> <replan/navigator.h>)
 # GCC 12 loses the system-header status of headers read back from a PCH, so the
-# -Warray-bounds false positives inside libstdc++ (std::string's operator+) that a
+# -Warray-bounds/-Wstringop-overflow false positives inside libstdc++ (std::string's operator+) that a
 # plain compile keeps quiet would be printed for test code.
 function(replan_use_test_pch target)
   target_precompile_headers(${target} REUSE_FROM replan_test_pch)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(${target} PRIVATE -Wno-array-bounds)
+    target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
   endif()
 endfunction()
 
