@@ -4,7 +4,7 @@
 //   ui_ms     - the app's work: stepping the runs, panels, building draw lists
 //               and updating the grid texture (what a GPU machine also pays)
 //   step_ms   - the part of ui_ms spent stepping the planners (the app gives
-//               stepping what is left of a 60 Hz frame, App::stepBudgetMillis)
+//               stepping what is left of a 60 Hz frame, StepPacer::budgetMillis)
 //   draw_ms   - ui_ms minus step_ms: the cost of showing the grid and panels
 //   raster_ms - ImGui::Render + llvmpipe rasterising 1280x800 in software
 //               (a GPU does this part in well under a millisecond)
