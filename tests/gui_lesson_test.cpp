@@ -113,7 +113,7 @@ TEST_CASE("File > Open and recent files open a lesson, another map closes it", "
   app.requestOpen(app.settings().recentFiles[1]);
   CHECK(app.lesson() != nullptr);
   // Screenshots (and recorded frames) of a lesson have its caption strip on
-  // top: taller than the same panes once the lesson is closed.
+  // top, where the panes begin once the lesson is closed.
   h.frames(2);
   // The colour at the middle of the image's second row.
   auto topColour = [&](const std::string& name) {
@@ -185,4 +185,38 @@ TEST_CASE("a bad lesson on the command line: the message, the default map, no cr
   h.key(replan::ui::key::Space);  // plays the map it kept
   h.frames(3);
   CHECK(app.pane(0).active());
+}
+
+TEST_CASE("recording while a lesson with fewer panes opens keeps recording, every frame of the lesson's panes", "[gui][lesson]") {
+  Harness h(1024, 640);
+  App& app = h.app();
+  app.setPaneCount(3);
+  h.frames(2);
+  const fs::path frames = scratchDir() / "record-over-lesson";
+  fs::remove_all(frames);
+  app.startRecording(frames.string());
+  REQUIRE(app.recording());
+  app.openFile(kLesson);  // two panes: the lesson starts playing, and the recording takes its first frame
+  REQUIRE(app.lesson() != nullptr);
+  REQUIRE(app.paneCount() == 2);
+  app.setSpeed(600.0f);
+  REQUIRE(playUntilPaused(h, 600));
+  app.stopRecording();
+  CHECK_FALSE(app.recording());
+  const int recorded = app.framesRecorded();
+  CHECK(recorded > 2);
+  // Every frame has the first one's size (a recording keeps it, whatever the
+  // status line or a lesson's caption do to the window's layout).
+  int w0 = 0, h0 = 0;
+  replan::headless::readPng((frames / "frame_00000.png").string(), w0, h0);
+  for (int k = 1; k < recorded; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    int w = 0, hh = 0;
+    replan::headless::readPng((frames / name).string(), w, hh);
+    INFO(name);
+    CHECK(w == w0);
+    CHECK(hh == h0);
+  }
+  if (!std::getenv("REPLAN_KEEP_FRAMES")) fs::remove_all(frames);
 }

@@ -278,7 +278,8 @@ class App {
   // app_capture.cpp
   void captureRecordingFrame();
   void writePanesPng(const std::string& path);  // throws on failure
-  std::vector<uint8_t> capturePanes(int& width, int& height);  // RGBA of what writePanesPng writes
+  // RGBA of what writePanesPng writes; width x height when both are given (>= 64), else the window's size.
+  std::vector<uint8_t> capturePanes(int& width, int& height);
 
   // app_files.cpp
   enum class Pending : uint8_t { None, Quit, Open };  // what waits for the unsaved changes to be dealt with
@@ -319,7 +320,7 @@ class App {
   std::vector<std::unique_ptr<PaneView>> views_;
   render::ViewState view_;
   render::Rect statusRect_;
-  render::Rect panesArea_;  // where the panes were laid out in the last frame
+  render::Rect captureArea_;  // the panes' area of the last frame, a lesson's caption strip included
   int selected_ = 0;
 
   Tool tool_ = Tool::Wall;

@@ -23,39 +23,43 @@ void App::writePanesPng(const std::string& path) {
 }
 
 std::vector<uint8_t> App::capturePanes(int& width, int& height) {
-  // The panes as laid out on screen (or 800x600 before the first frame), with the legend below.
+  // What the grid window shows, at its size (or 800x600 before the first
+  // frame): a lesson's caption strip, the panes laid out as on screen, the
+  // legend. The size follows the window only, so the frames of a recording
+  // keep theirs when a lesson opens or closes.
+  syncPaneViews();
   const render::DrawStyle style = drawStyle();
-  render::Rect area = panesArea_;
-  if (area.width() < 16 || area.height() < 16) area = {{0, 0}, {800, 600}};
   render::LegendKeys legendKeys;
   for (int i = 0; i < paneCount(); ++i)  // the selected planners, also before a run starts
     if (const PlannerInfo* info = pane(i).info()) legendKeys.add(*info);
+  legendKeys.addTerrain(doc_.grid, &doc_.costs);
   const float pad = 6.0f;
-  const int w = std::max(64, static_cast<int>(area.width() + 2 * pad));
-  const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), static_cast<float>(w) - 2 * pad, style, legendKeys).y;
-  const render::LessonPlayer* player = lessonPlayer();
-  const float captionH = lesson() ? render::captionHeight(style) : 0.0f;  // a lesson's caption on top
-  const int h = std::max(64, static_cast<int>(captionH + area.height() + legendH + 3 * pad));
-  while (captureRenderers_.size() < views_.size()) captureRenderers_.push_back(std::make_unique<render::GridRenderer>());
-  std::vector<render::Rect> rects;
-  if (views_[0]->rect.width() > 16) {
-    for (const auto& v : views_) rects.push_back(v->rect);
-  } else {
-    rects = render::layoutPanes(area, paneCount());
+  const auto legendHeight = [&](int w) {
+    return render::drawLegend(nullptr, ImVec2(0, 0), static_cast<float>(w) - 2 * pad, style, legendKeys).y;
+  };
+  render::Rect area = captureArea_;
+  if (area.width() < 16 || area.height() < 16) area = {{0, 0}, {800, 600}};
+  int w = std::max(64, static_cast<int>(area.width() + 2 * pad));
+  int h = std::max(64, static_cast<int>(area.height() + legendHeight(w) + 3 * pad));
+  if (width >= 64 && height >= 64) {  // a size asked for (a recording's): the panes fit into it
+    w = width;
+    h = height;
+    area = {{0, 0}, {static_cast<float>(w) - 2 * pad, std::max(16.0f, static_cast<float>(h) - legendHeight(w) - 3 * pad)}};
   }
-  const ImVec2 shift(pad - area.min.x, captionH + pad - area.min.y);
+  const render::LessonPlayer* player = lessonPlayer();
+  // The caption takes the top of the panes' area, as drawLessonCaption does on screen.
+  const float captionH = lesson() ? render::captionHeight(style) + 4.0f : 0.0f;
+  const render::Rect panesRect{{pad, pad + captionH}, {pad + area.width(), pad + area.height()}};
+  const std::vector<render::Rect> rects = render::layoutPanes(panesRect, paneCount());
+  while (captureRenderers_.size() < rects.size()) captureRenderers_.push_back(std::make_unique<render::GridRenderer>());
   const auto rgba = captureDrawing(w, h, style.theme.background, [&](ImDrawList* dl) {
     dl->AddRectFilled(ImVec2(0, 0), ImVec2(static_cast<float>(w), static_cast<float>(h)), style.theme.background);
     if (lesson())
-      render::drawCaption(dl, {{0, 0}, {static_cast<float>(w), captionH}}, player ? player->caption() : "", style);
-    for (size_t i = 0; i < views_.size(); ++i) {
-      const render::GridScene scene = sceneFor(static_cast<int>(i));
-      const render::Rect r{{rects[i].min.x + shift.x, rects[i].min.y + shift.y},
-                           {rects[i].max.x + shift.x, rects[i].max.y + shift.y}};
-      render::drawPane(dl, r, scene, view_, *captureRenderers_[i], style);
-    }
-    render::drawLegend(dl, ImVec2(pad, captionH + area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style,
-                       legendKeys);
+      render::drawCaption(dl, {{0, 0}, {static_cast<float>(w), pad + captionH - 4.0f}}, player ? player->caption() : "",
+                          style);
+    for (size_t i = 0; i < rects.size(); ++i)
+      render::drawPane(dl, rects[i], sceneFor(static_cast<int>(i)), view_, *captureRenderers_[i], style);
+    render::drawLegend(dl, ImVec2(pad, area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style, legendKeys);
   });
   width = w;
   height = h;

@@ -84,8 +84,8 @@ void App::drawGridWindow(const render::Rect& area) {
   const float legendH = render::drawLegend(nullptr, ImVec2(0, 0), legendW, style, legendKeys).y;
   render::Rect panesArea{{area.min.x + pad, area.min.y + pad},
                          {area.max.x - pad, area.max.y - statusH - tableH - summaryH - legendH - 2 * pad}};
+  captureArea_ = panesArea;  // screenshots and recorded frames: this area, the caption included
   if (lesson()) panesArea.min.y = drawLessonCaption(dl, panesArea, style);  // the lesson's caption line
-  panesArea_ = panesArea;
   const std::vector<render::Rect> rects = render::layoutPanes(panesArea, paneCount());
   for (int i = 0; i < paneCount(); ++i) {
     PaneView& p = paneView(i);

@@ -46,6 +46,7 @@ bool Recorder::start(const std::string& dir, int fps) {
     video_ = true;
     writer_.reset();
     frames_ = 0;
+    width_ = height_ = 0;
     fps_ = fps;
     notes_.status("recording into " + dir + " (one frame per step; written when the recording stops)");
     captureFrame();
@@ -61,6 +62,7 @@ bool Recorder::start(const std::string& dir, int fps) {
   folder_ = dir;
   active_ = true;
   frames_ = 0;
+  width_ = height_ = 0;
   notes_.status("recording frames into " + dir + " (one per step)");
   captureFrame();  // a folder that cannot be written stops the recording here, with the reason
   return true;
@@ -71,10 +73,12 @@ void Recorder::captureFrame() {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05d.png", frames_);
   try {
-    int w = 0, h = 0;
+    int w = width_, h = height_;
     const std::vector<uint8_t> rgba = capture_(w, h);
+    width_ = w;
+    height_ = h;
     if (video_) {
-      if (!writer_) {  // the first frame's size is the video's; later frames are scaled to it
+      if (!writer_) {  // the first frame's size is the video's
         video::VideoOptions options;
         options.fps = fps_;
         writer_ = std::make_unique<video::VideoWriter>(target_, w, h, options);

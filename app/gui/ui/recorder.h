@@ -16,7 +16,9 @@ namespace replan::ui {
 
 class Recorder {
  public:
-  // RGBA pixels of one frame, top row first, and their size.
+  // RGBA pixels of one frame, top row first, and their size. Called with a
+  // size of 0 x 0 for the first frame (the capture picks it), then with that
+  // size: every frame of a recording has the first one's.
   using Capture = std::function<std::vector<uint8_t>(int& width, int& height)>;
 
   Recorder(Notes notes, Capture capture);
@@ -49,6 +51,7 @@ class Recorder {
   std::string target_;  // the folder of PNG frames, or the video file
   std::string folder_;
   int frames_ = 0;
+  int width_ = 0, height_ = 0;  // the first frame's size (0 before it)
   int fps_ = 0;
   bool video_ = false;                         // into a .mp4, .webm or .gif file
   std::unique_ptr<video::VideoWriter> writer_;  // made at the first frame (its size)
