@@ -143,16 +143,22 @@ void requireMatches(const std::string& name, const golden::Image& actual) {
   REQUIRE(problem.empty());
 }
 
-}  // namespace
-
-TEST_CASE("snapshot: empty grid with start and goal", "[render][snapshot]") {
-  auto gl = makeContext();
-  Grid grid(8, 8);
+// An empty 8 x 8 grid, start bottom-left, goal top-right, no run.
+render::GridScene emptyScene(const Grid& grid, std::string title) {
   render::GridScene scene;
   scene.world = &grid;
   scene.start = Point{1, 6};
   scene.goal = Point{6, 1};
-  scene.title = "empty 8x8";
+  scene.title = std::move(title);
+  return scene;
+}
+
+}  // namespace
+
+TEST_CASE("snapshot: empty grid with start and goal", "[render][snapshot]") {
+  auto gl = makeContext();
+  const Grid grid(8, 8);
+  const render::GridScene scene = emptyScene(grid, "empty 8x8");
   requireMatches("empty_start_goal", draw(*gl, {&scene}, styleFor(*gl)));
 }
 
@@ -297,12 +303,8 @@ TEST_CASE("snapshot comparison fails when one number in one cell changes", "[ren
 }
 
 TEST_CASE("a narrow pane keeps its status in the title bar: counters shorten, then drop", "[render]") {
-  Grid grid(8, 8);
-  render::GridScene scene;
-  scene.world = &grid;
-  scene.start = Point{1, 6};
-  scene.goal = Point{6, 1};
-  scene.title = "Forward A*";
+  const Grid grid(8, 8);
+  render::GridScene scene = emptyScene(grid, "Forward A*");
   scene.status = "repairing";
   scene.counters = render::Counters{123456, 789, 4321, 98765.0};
   for (const int width : {256, 200, 150}) {
