@@ -174,3 +174,34 @@ TEST_CASE("1280x720 presentation mode: a long status line wraps inside the windo
   CHECK(h.app().statusRect().height() < line.height());
   CHECK(h.app().paneRect(0).height() > paneH);
 }
+
+TEST_CASE("1280x720 with both panels: Play and Pause do not make the panes jump", "[gui]") {
+  Harness h(1280, 720);
+  emptyGrid(h, 60, 40, {1, 1}, {58, 38});
+  h.app().setPaneCount(2);
+  h.frames(2);
+  const float width = h.app().statusRect().width();
+  // A message long enough that the status fits one line only without the
+  // frame rate (which playing adds when there is room).
+  const std::string perf = "  60 fps (steps 0.0 ms, UI 0.0 ms)";
+  bool found = false;
+  for (int n = 1; n < 200 && !found; n += 3) {
+    h.app().openFile("/no/" + std::string(static_cast<size_t>(n), 'x') + ".map");
+    const std::string status = h.app().statusText(width);
+    found = ImGui::CalcTextSize(status.c_str()).x < width - 20.0f &&
+            ImGui::CalcTextSize((status + perf).c_str()).x > width + 20.0f;
+  }
+  REQUIRE(found);
+  h.frames(2);
+  const render::Rect paused = h.app().paneRect(0);
+  h.app().setSpeed(30.0f);
+  h.app().play();
+  REQUIRE(h.app().playing());
+  for (int i = 0; i < 5; ++i) {
+    h.frame();
+    CHECK(h.app().paneRect(0).height() == paused.height());
+  }
+  h.app().pause();
+  h.frame();
+  CHECK(h.app().paneRect(0).height() == paused.height());
+}

@@ -231,9 +231,10 @@ class App {
   // the summary never covers a pane).
   const render::Rect& paneRect(int i) const { return paneView(i).rect; }
   const render::Rect& summaryRect() const { return panels_.summaryRect; }
-  // The status line below the panes in the last frame: the document, the
-  // recording, the frame rate and the message, wrapped to the window.
-  std::string statusText() const;
+  // The status line below the panes: the document, the recording, the frame
+  // rate (while playing, when it fits `width` on one line) and the message;
+  // the window wraps it.
+  std::string statusText(float width = 0.0f) const;
   const render::Rect& statusRect() const { return statusRect_; }
 
  private:

@@ -59,8 +59,8 @@ void App::drawGridWindow(const render::Rect& area) {
   const float pad = 6.0f;
   // The status line wraps (up to three lines) rather than run off a narrow
   // or presentation-sized window; it keeps its room below the panes.
-  const std::string status = statusText();
   const float statusW = std::max(1.0f, area.width() - 2 * pad);
+  const std::string status = statusText(statusW);
   const float lineH = ImGui::GetTextLineHeightWithSpacing();
   const float statusH =
       std::min(ImGui::CalcTextSize(status.c_str(), nullptr, false, statusW).y + ImGui::GetStyle().ItemSpacing.y, 3 * lineH) +
@@ -134,19 +134,21 @@ void App::drawGridWindow(const render::Rect& area) {
   ImGui::End();
 }
 
-std::string App::statusText() const {
+std::string App::statusText(float width) const {
   std::string status = doc_.displayName() + (doc_.dirty ? "*" : "") + "  " + std::to_string(doc_.grid.width()) + "x" +
                        std::to_string(doc_.grid.height()) + "  " +
                        (doc_.grid.connectivity() == Connectivity::Four ? "4-conn" : "8-conn");
   if (recorder_.active()) status += "  [REC " + std::to_string(recorder_.frames()) + "]";
-  if (playing()) {  // how the machine keeps up: frame rate and where a frame's time goes
+  const std::string message = message_.empty() ? "" : "  |  " + message_;
+  if (playing()) {
+    // How the machine keeps up (frame rate, where a frame's time goes), when
+    // it fits on one line: Play and Pause must not make the panes jump.
     char perf[96];
     std::snprintf(perf, sizeof perf, "  %.0f fps (steps %.1f ms, UI %.1f ms)", ImGui::GetIO().Framerate,
                   scheduler_.pacer().stepMillis(), scheduler_.pacer().uiMillis());
-    status += perf;
+    if (width <= 0.0f || ImGui::CalcTextSize((status + perf + message).c_str()).x <= width) status += perf;
   }
-  if (!message_.empty()) status += "  |  " + message_;
-  return status;
+  return status + message;
 }
 
 void App::handleGridMouse(int i, const render::Rect& area, bool hovered) {
