@@ -192,9 +192,7 @@ TEST_CASE("ARA* on terrain: every episode within its epsilon, solutions never wo
 
 TEST_CASE("BFS and bidirectional BFS on terrain still find the fewest moves, priced by the terrain") {
   for (const auto& w : terrainWorlds(test_scale::scaled(80), 5, 40)) {
-    Grid unit = w.grid;
-    for (Cell c = 0; c < unit.cellCount(); ++c)
-      if (!unit.blocked(c)) unit.setCost(c, 1);
+    const Grid unit = terrain_oracle::withFreeCost(w.grid, 1);
     auto ref = makePlanner("bfs");
     ref->reset({&unit, w.start, w.goal, {}});
     ref->run();

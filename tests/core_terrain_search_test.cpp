@@ -268,9 +268,7 @@ TEST_CASE("a rising and falling smallest cost keeps the incremental heuristic ad
 
 TEST_CASE("on a grid whose cells all cost k, paths cost k times the unit ones") {
   for (const auto& w : test_worlds::randomWorlds(test_scale::scaled(60), 3, {2, 30, 0.0, 0.3})) {
-    Grid heavy = w.grid;
-    for (Cell c = 0; c < heavy.cellCount(); ++c)
-      if (!heavy.blocked(c)) heavy.setCost(c, 3);
+    const Grid heavy = terrain_oracle::withFreeCost(w.grid, 3);
     auto unit = makePlanner("dijkstra"), weighted = makePlanner("dijkstra");
     unit->reset({&w.grid, w.start, w.goal, {}});
     weighted->reset({&heavy, w.start, w.goal, {}});

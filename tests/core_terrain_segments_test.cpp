@@ -150,8 +150,7 @@ TEST_CASE("jps keeps its stops in step with cost changes, terrain coming and goi
     for (int round = 0; round < 6; ++round) {
       std::vector<Cell> changed;
       if (round == 3) {  // back to unit costs, then terrain again
-        for (Cell c = 0; c < g.cellCount(); ++c)
-          if (!g.blocked(c)) g.setCost(c, 1);
+        g = terrain_oracle::withFreeCost(g, 1);
         for (Cell c = 0; c < g.cellCount(); ++c) changed.push_back(c);
         REQUIRE(g.unitCosts());
       } else {
@@ -209,9 +208,7 @@ TEST_CASE("theta-star on terrain: segments over cells of one cost, priced c x le
 
 TEST_CASE("theta-star on a grid of one cost k: the unit-cost path, k times its cost") {
   for (const auto& w : test_worlds::randomWorlds(test_scale::scaled(150), 12, {2, 30, 0.0, 0.3})) {
-    Grid heavy = w.grid;
-    for (Cell c = 0; c < heavy.cellCount(); ++c)
-      if (!heavy.blocked(c)) heavy.setCost(c, 4);
+    const Grid heavy = terrain_oracle::withFreeCost(w.grid, 4);
     auto unit = makePlanner("theta-star"), weighted = makePlanner("theta-star");
     unit->reset({&w.grid, w.start, w.goal, {}});
     weighted->reset({&heavy, w.start, w.goal, {}});

@@ -17,6 +17,13 @@
 
 namespace terrain_oracle {
 
+// `g` with every passable cell at cost `k` (walls stay): a one-cost grid.
+inline replan::Grid withFreeCost(replan::Grid g, uint8_t k) {
+  for (replan::Cell c = 0; c < g.cellCount(); ++c)
+    if (!g.blocked(c)) g.setCost(c, k);
+  return g;
+}
+
 inline int costAt(const replan::Grid& g, int x, int y) {
   return x >= 0 && y >= 0 && x < g.width() && y < g.height() ? g.cost(g.index(x, y)) : 0;
 }

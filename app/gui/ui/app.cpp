@@ -117,13 +117,8 @@ void App::setPanePlanner(int i, const std::string& plannerId) {
 }
 
 void App::setPaneParam(int i, const std::string& paramId, double value) {
-  if (i < 0 || i >= paneCount()) return;
-  RunConfig c = pane(i).config();
-  c.setParam(paramId, value);
-  if (c == pane(i).config()) return;
   const bool wasActive = anyActive();
-  pane(i).setConfig(c);
-  if (wasActive) resetRun();  // panes step together
+  if (scheduler_.setParam(i, paramId, value) && wasActive) resetRun();  // panes step together
 }
 
 void App::setPaneCount(int n) {

@@ -38,13 +38,13 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
     return render::drawLegend(nullptr, ImVec2(0, 0), static_cast<float>(w) - 2 * pad, style, legendKeys).y;
   };
   render::Rect area = captureArea_;
-  if (area.width() < 16 || area.height() < 16) area = {{0, 0}, {800, 600}};
-  int w = std::max(64, static_cast<int>(area.width() + 2 * pad));
-  int h = std::max(64, static_cast<int>(area.height() + legendHeight(w) + 3 * pad));
-  if (width >= 64 && height >= 64) {  // a size asked for (a recording's): the panes fit into it
-    w = width;
-    h = height;
+  int w = width, h = height;
+  if (w >= 64 && h >= 64) {  // a size asked for (a recording's): the panes fit into it
     area = {{0, 0}, {static_cast<float>(w) - 2 * pad, std::max(16.0f, static_cast<float>(h) - legendHeight(w) - 3 * pad)}};
+  } else {
+    if (area.width() < 16 || area.height() < 16) area = {{0, 0}, {800, 600}};
+    w = std::max(64, static_cast<int>(area.width() + 2 * pad));
+    h = std::max(64, static_cast<int>(area.height() + legendHeight(w) + 3 * pad));
   }
   const render::LessonPlayer* player = lessonPlayer();
   // The caption takes the top of the panes' area, as drawLessonCaption does on screen.

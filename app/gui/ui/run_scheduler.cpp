@@ -70,6 +70,16 @@ bool RunScheduler::setPlanner(int pane, const std::string& plannerId) {
   return true;
 }
 
+bool RunScheduler::setParam(int pane, const std::string& paramId, double value) {
+  if (pane < 0 || pane >= paneCount()) return false;
+  RunController& r = run(pane);
+  RunConfig c = r.config();
+  c.setParam(paramId, value);
+  if (c == r.config()) return false;
+  r.setConfig(c);  // ends this pane's run; the caller resets the others (panes step together)
+  return true;
+}
+
 void RunScheduler::applyConfig(const std::function<void(RunConfig&)>& change) {
   const bool wasActive = anyActive();
   for (auto& r : runs_) {
@@ -134,14 +144,9 @@ void RunScheduler::stepOnce(Granularity g) {
     if (g == Granularity::Expansion) return;  // starting shows the first search's initial state
   }
   if (player_) {  // a lesson steps through its player: its changes, captions and pauses
-    auto moves = [&] {
-      uint64_t m = 0;
-      for (const auto& r : runs_) m += r->result().moves;
-      return m;
-    };
-    const uint64_t before = moves();
+    const uint64_t before = player_->totalMoves();
     do stepLesson();
-    while (g == Granularity::Move && !player_->paused() && !player_->finished() && moves() == before);
+    while (g == Granularity::Move && !player_->paused() && !player_->finished() && player_->totalMoves() == before);
     stepped();
     return;
   }

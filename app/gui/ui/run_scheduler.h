@@ -39,6 +39,8 @@ class RunScheduler {
   // Pane `pane` runs `plannerId` with its default parameters; the runs stop
   // (panes step together). False for an unknown pane or planner, or no change.
   bool setPlanner(int pane, const std::string& plannerId);
+  // One of pane `pane`'s planner parameters (ParamSpec id); its run ends. False: no change.
+  bool setParam(int pane, const std::string& paramId, double value);
   // Changes every pane's options; a real change closes a lesson, and the
   // runs it stops are paused.
   void applyConfig(const std::function<void(RunConfig&)>& change);
