@@ -40,6 +40,14 @@ target_link_libraries(replan_core PUBLIC Threads::Threads)
 find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h REQUIRED)
 target_include_directories(replan_core SYSTEM PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIR})
 
+# --- session: runs as panes show them (RunSession, lesson player, scene
+# model, changed cells). Core only: no GL, no ImGui (tests/session.cmake
+# checks the link line). ------------------------------------------------------
+file(GLOB_RECURSE REPLAN_SESSION_SOURCES CONFIGURE_DEPENDS session/src/*.cpp)
+add_library(replan_session STATIC ${REPLAN_SESSION_SOURCES})
+target_include_directories(replan_session PUBLIC session/include PRIVATE session/src)
+target_link_libraries(replan_session PUBLIC replan_core)
+
 # --- render: GL drawing + offscreen/PNG helpers; links no GL library itself,
 # the executable picks libGL (window) or libOSMesa (headless). -------------
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
@@ -52,7 +60,7 @@ if(REPLAN_RENDER_SOURCES)
   add_library(replan_render STATIC ${REPLAN_RENDER_SOURCES})
   target_include_directories(replan_render PUBLIC render/include ${STB_INCLUDE_DIR})
   target_include_directories(replan_render PUBLIC ${IMGUI_INCLUDE_DIRS})
-  target_link_libraries(replan_render PUBLIC replan_core PkgConfig::IMGUI)
+  target_link_libraries(replan_render PUBLIC replan_session PkgConfig::IMGUI)
 endif()
 
 if(REPLAN_FUZZ)

@@ -49,7 +49,7 @@ foreach(src ${REPLAN_CORE_TESTS})
 endforeach()
 
 # Area-specific test lists (render snapshots, GUI), each owned with its area.
-foreach(area render gui bench)
+foreach(area session render gui bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()

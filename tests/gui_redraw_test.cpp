@@ -1,5 +1,5 @@
 // The GUI redraws a pane's cell colours only when its scene revision changes
-// (render::GridScene::revision). These tests drive real runs, edits, undo and
+// (session::GridScene::revision). These tests drive real runs, edits, undo and
 // resets frame by frame and check after every frame that each pane shows
 // exactly what a fresh renderer computes from the current state: a missed
 // revision bump would leave stale colours and fail here.
@@ -21,7 +21,7 @@ int checkedFrames = 0;
 void requirePanesFresh(Harness& h, const std::string& when) {
   ImDrawList dl(ImGui::GetDrawListSharedData());
   for (int i = 0; i < h.app().paneCount(); ++i) {
-    render::GridScene scene = h.app().paneScene(i);
+    session::GridScene scene = h.app().paneScene(i);
     scene.revision = 0;  // recolour everything
     dl._ResetForNewFrame();
     dl.PushClipRectFullScreen();

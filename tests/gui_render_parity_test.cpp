@@ -12,7 +12,7 @@
 #include "gui_harness.h"
 #include "nav_pane.h"
 #include "replan/registry.h"
-#include "replan/render/scene.h"
+#include "replan/session/scene.h"
 #include "replan/world_changes.h"
 #include "sanitized.h"
 
@@ -34,7 +34,7 @@ void wall(Grid& g) {
   for (int y = 2; y <= 8; ++y) g.setBlocked(Point{12, y}, true);
 }
 
-void requireSameScene(const render::GridScene& gui, const render::GridScene& out) {
+void requireSameScene(const session::GridScene& gui, const session::GridScene& out) {
   REQUIRE(gui.world);
   REQUIRE(out.world);
   CHECK(*gui.world == *out.world);
@@ -59,7 +59,7 @@ void requireSameScene(const render::GridScene& gui, const render::GridScene& out
   CHECK(gui.counters->cost == out.counters->cost);
   // Every cell's values and flags as the tooltip prints them.
   for (int y = 0; y < gui.world->height(); ++y)
-    for (int x = 0; x < gui.world->width(); ++x) CHECK(describeCell(gui, {x, y}) == describeCell(out, {x, y}));
+    for (int x = 0; x < gui.world->width(); ++x) CHECK(session::describeCell(gui, {x, y}) == session::describeCell(out, {x, y}));
 }
 
 }  // namespace
@@ -97,7 +97,7 @@ TEST_CASE("the GUI's pane and the exported pane show the same run, goal move inc
         const Granularity g = step % 3 == 2 ? Granularity::Move : Granularity::Expansion;
         h.app().stepOnce(g);
         out.clearUpdated();
-        out.step(g == Granularity::Move ? render::StepSize::Move : render::StepSize::Expansion);
+        out.step(g == Granularity::Move ? session::StepSize::Move : session::StepSize::Expansion);
         for (; painted < kChanges.size() && kChanges[painted].atMove <= run.navigator()->moves(); ++painted)
           run.setTrueCell(kChanges[painted].cell, kChanges[painted].blocked);
         if (!goalMoved && run.navigator()->moves() >= kGoalMoveAt) {

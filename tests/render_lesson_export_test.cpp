@@ -14,7 +14,7 @@
 
 #include "png.h"
 #include "replan/lesson.h"
-#include "replan/render/lesson_player.h"
+#include "replan/session/lesson_player.h"
 #include "run_cli.h"
 #include "video_probe.h"
 
@@ -33,7 +33,7 @@ size_t frameCount(const fs::path& dir) {
 // The frames the export's rule gives (every lesson step, advance(), a frame,
 // a pause P frames, the final state once more unless the last step drew it).
 uint64_t expectedFrames(const replan::Lesson& lesson, uint64_t pauseFrames, int* pauses) {
-  replan::render::LessonPlayer player(lesson);
+  replan::session::LessonPlayer player(lesson);
   uint64_t frames = 1;
   bool lastDrawn = true;
   auto hold = [&] {
@@ -93,7 +93,7 @@ TEST_CASE("render --lesson of a lesson played by move exports one frame per move
   REQUIRE(pauses == 2);
   // By the player: one frame first, one per advance() (each a move, a pause
   // or the end), and a pause's frame held once more (--pause-frames 2).
-  replan::render::LessonPlayer player(lesson);
+  replan::session::LessonPlayer player(lesson);
   uint64_t advances = 0;
   while (!player.finished()) {
     if (player.paused()) player.resume();

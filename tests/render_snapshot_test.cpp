@@ -55,7 +55,7 @@ render::DrawStyle styleFor(const headless::OffscreenContext& gl, render::Theme t
   return st;
 }
 
-golden::Image draw(headless::OffscreenContext& gl, const std::vector<const render::GridScene*>& scenes,
+golden::Image draw(headless::OffscreenContext& gl, const std::vector<const session::GridScene*>& scenes,
                    const render::DrawStyle& st, bool legend = false, render::ViewState view = {}) {
   std::vector<render::GridRenderer> renderers(scenes.size());
   std::vector<render::PaneInput> panes;
@@ -97,7 +97,7 @@ struct SolvedMaze {
   Grid grid = maze();
   std::unique_ptr<Planner> planner;
   std::vector<Cell> path;
-  render::GridScene scene;
+  session::GridScene scene;
 
   explicit SolvedMaze(const char* id, Grid g = maze()) : grid(std::move(g)), planner(makePlanner(id)) {
     planner->reset({&grid, kMazeStart, kMazeGoal, {}});
@@ -109,7 +109,7 @@ struct SolvedMaze {
     scene.goal = kMazeGoal;
     scene.plan = path;
     scene.title = findPlanner(id)->name;
-    scene.counters = render::Counters{planner->stats().expanded, planner->stats().searches, 0, planner->pathCost()};
+    scene.counters = session::Counters{planner->stats().expanded, planner->stats().searches, 0, planner->pathCost()};
     scene.status = std::string(statusName(planner->status()));
   }
 };
@@ -144,8 +144,8 @@ void requireMatches(const std::string& name, const golden::Image& actual) {
 }
 
 // An empty 8 x 8 grid, start bottom-left, goal top-right, no run.
-render::GridScene emptyScene(const Grid& grid, std::string title) {
-  render::GridScene scene;
+session::GridScene emptyScene(const Grid& grid, std::string title) {
+  session::GridScene scene;
   scene.world = &grid;
   scene.start = Point{1, 6};
   scene.goal = Point{6, 1};
@@ -158,7 +158,7 @@ render::GridScene emptyScene(const Grid& grid, std::string title) {
 TEST_CASE("snapshot: empty grid with start and goal", "[render][snapshot]") {
   auto gl = makeContext();
   const Grid grid(8, 8);
-  const render::GridScene scene = emptyScene(grid, "empty 8x8");
+  const session::GridScene scene = emptyScene(grid, "empty 8x8");
   requireMatches("empty_start_goal", draw(*gl, {&scene}, styleFor(*gl)));
 }
 
@@ -187,7 +187,7 @@ TEST_CASE("snapshot: D* Lite after a repair, with rhs", "[render][snapshot]") {
   REQUIRE(pane.planner().stats().searches >= 2);
   pane.clearUpdated();
   pane.step();  // one more move: highlights what it touched
-  render::GridScene scene = pane.scene();
+  session::GridScene scene = pane.scene();
   requireMatches("dstar_lite_repair_rhs", draw(*gl, {&scene}, styleFor(*gl)));
 }
 
@@ -217,7 +217,7 @@ TEST_CASE("snapshot: start, goal and agent keep a minimum size on a 200 x 200 ma
   Grid grid(200, 200);
   std::vector<Cell> trail;
   for (int y = 20; y < 180; ++y) grid.setBlocked(Point{100, y}, true);
-  render::GridScene scene;
+  session::GridScene scene;
   scene.world = &grid;
   scene.start = Point{10, 190};
   scene.goal = Point{190, 10};
@@ -245,7 +245,7 @@ TEST_CASE("snapshot: weighted terrain on the ramp with its letters in the legend
   astar->reset({&grid, kMazeStart, kMazeGoal, {}});
   for (int i = 0; i < 9; ++i) astar->step();
   REQUIRE(astar->status() == Status::Searching);
-  render::GridScene scene;
+  session::GridScene scene;
   scene.world = &grid;
   scene.planner = astar.get();
   scene.start = kMazeStart;
@@ -293,7 +293,7 @@ TEST_CASE("snapshot comparison fails when one number in one cell changes", "[ren
   CellView changed = m.planner->cellView(target);
   changed.g += 1;
   ViewOverride perturbed(*m.planner, target, changed);
-  render::GridScene scene = m.scene;
+  session::GridScene scene = m.scene;
   scene.planner = &perturbed;
   const golden::Comparison c = golden::compare(golden::load(golden::goldenPath("astar_maze_fgh")),
                                                draw(*gl, {&scene}, styleFor(*gl)));
@@ -304,9 +304,9 @@ TEST_CASE("snapshot comparison fails when one number in one cell changes", "[ren
 
 TEST_CASE("a narrow pane keeps its status in the title bar: counters shorten, then drop", "[render]") {
   const Grid grid(8, 8);
-  render::GridScene scene = emptyScene(grid, "Forward A*");
+  session::GridScene scene = emptyScene(grid, "Forward A*");
   scene.status = "repairing";
-  scene.counters = render::Counters{123456, 789, 4321, 98765.0};
+  scene.counters = session::Counters{123456, 789, 4321, 98765.0};
   for (const int width : {256, 200, 150}) {
     INFO("pane width " << width);
     auto gl = makeContext(width, 120);

@@ -118,7 +118,7 @@ TEST_CASE("cell colours: backward open/closed, scanned and marked cells, in the 
   GridScene scene;
   scene.world = &world;
   scene.planner = &planner;
-  scene.revision = nextSceneRevision();
+  scene.revision = session::nextSceneRevision();
   const Rect area{{0, 0}, {160, 20}};
   const GridTransform xf = GridTransform::fit(area, 8, 1);
   for (const Theme& theme : {Theme::dark(), Theme::light()}) {
@@ -155,7 +155,7 @@ TEST_CASE("new states: cells the agent has not sensed are dimmed, and the revisi
   scene.world = &world;
   scene.planner = &planner;
   scene.sensedMask = sensed;
-  scene.revision = nextSceneRevision();
+  scene.revision = session::nextSceneRevision();
   DrawStyle st;
   GridRenderer r;
   const Rect area{{0, 0}, {64, 16}};
@@ -180,7 +180,7 @@ TEST_CASE("new states: cells the agent has not sensed are dimmed, and the revisi
   CHECK(r.uploads() == uploads);
   CHECK(r.cellColors()[3] == st.theme.freeCell);
   CHECK(r.markedCells().empty());
-  scene.revision = nextSceneRevision();
+  scene.revision = session::nextSceneRevision();
   draw();
   CHECK(r.uploads() == uploads + 1);
   CHECK(r.cellColors()[3] == st.theme.marked);
@@ -311,14 +311,14 @@ TEST_CASE("legend: the swatches of the new states are drawn only when asked for"
 
 TEST_CASE("describeFlags and describeCell name the new states", "[render]") {
   const PlannerInfo bidir = infoWith(kCapBidirectional), jumps = infoWith(kCapJumps);
-  CHECK(describeFlags(&bidir, kOpen | kReverse) == "backward open");
-  CHECK(describeFlags(&bidir, kClosed | kReverse) == "backward closed");
-  CHECK(describeFlags(&bidir, kClosed) == "closed");
-  CHECK(describeFlags(&bidir, kClosed | kReverse | kMarked) == "backward closed meeting cell");
-  CHECK(describeFlags(&jumps, kScanned) == "scanned by a jump");
-  CHECK(describeFlags(&jumps, kClosed | kMarked) == "closed jump point");
-  CHECK(describeFlags(nullptr, kMarked | kOnPath) == "marked on-path");
-  CHECK(describeFlags(nullptr, 0).empty());
+  CHECK(session::describeFlags(&bidir, kOpen | kReverse) == "backward open");
+  CHECK(session::describeFlags(&bidir, kClosed | kReverse) == "backward closed");
+  CHECK(session::describeFlags(&bidir, kClosed) == "closed");
+  CHECK(session::describeFlags(&bidir, kClosed | kReverse | kMarked) == "backward closed meeting cell");
+  CHECK(session::describeFlags(&jumps, kScanned) == "scanned by a jump");
+  CHECK(session::describeFlags(&jumps, kClosed | kMarked) == "closed jump point");
+  CHECK(session::describeFlags(nullptr, kMarked | kOnPath) == "marked on-path");
+  CHECK(session::describeFlags(nullptr, 0).empty());
 
   Grid world(3, 1);
   FlagPlanner planner;
@@ -327,15 +327,15 @@ TEST_CASE("describeFlags and describeCell name the new states", "[render]") {
   GridScene scene;
   scene.world = &world;
   scene.planner = &planner;
-  CHECK(describeCell(scene, {0, 0}) == "(0,0) free f=3 g=1 h=2 backward open");
-  CHECK(describeCell(scene, {1, 0}) == "(1,0) free f=3 g=1 h=2 scanned by a jump");
+  CHECK(session::describeCell(scene, {0, 0}) == "(0,0) free f=3 g=1 h=2 backward open");
+  CHECK(session::describeCell(scene, {1, 0}) == "(1,0) free f=3 g=1 h=2 scanned by a jump");
   // A real planner: its flags in the same words.
   auto astar = makePlanner("astar");
   astar->reset({&world, {0, 0}, {2, 0}, {}});
   astar->step();
   scene.planner = astar.get();
-  CHECK(describeCell(scene, {0, 0}).find(" closed") != std::string::npos);
-  CHECK(describeCell(scene, {1, 0}).find(" open") != std::string::npos);
+  CHECK(session::describeCell(scene, {0, 0}).find(" closed") != std::string::npos);
+  CHECK(session::describeCell(scene, {1, 0}).find(" open") != std::string::npos);
 }
 
 TEST_CASE("planPolyline: a dense path stays, a walked segment path gives back its corners", "[render]") {
@@ -440,7 +440,7 @@ TEST_CASE("while the planner repairs, the last plan is drawn dimmed instead of v
   Grid world(10, 2);
   GridScene scene;
   scene.world = &world;
-  scene.revision = nextSceneRevision();
+  scene.revision = session::nextSceneRevision();
   const std::vector<Cell> path = {world.index(0, 0), world.index(1, 0), world.index(2, 0), world.index(3, 0),
                                   world.index(4, 0), world.index(5, 0), world.index(6, 0)};
   const Rect area{{0, 0}, {200, 40}};

@@ -216,7 +216,7 @@ TEST_CASE("describeCell reports values, rhs and key, and inf", "[render]") {
   GridScene scene;
   scene.world = &grid;
   scene.planner = planner.get();
-  const std::string s = describeCell(scene, {0, 0});
+  const std::string s = session::describeCell(scene, {0, 0});
   INFO(s);
   CHECK(s.find("(0,0) free") == 0);
   CHECK(s.find(" g=") != std::string::npos);
@@ -229,13 +229,13 @@ TEST_CASE("describeCell reports values, rhs and key, and inf", "[render]") {
   GridScene farScene;
   farScene.world = &wide;
   farScene.planner = far.get();
-  CHECK(describeCell(farScene, {39, 0}).find("g=inf") != std::string::npos);
+  CHECK(session::describeCell(farScene, {39, 0}).find("g=inf") != std::string::npos);
   grid.setBlocked(Point{2, 0}, true);
   std::vector<uint8_t> sensed(static_cast<size_t>(grid.cellCount()), 1);
   sensed[3] = 0;
   scene.sensedMask = sensed;
-  CHECK(describeCell(scene, {2, 0}).find("blocked") != std::string::npos);
-  CHECK(describeCell(scene, {3, 0}).find("not sensed") != std::string::npos);
+  CHECK(session::describeCell(scene, {2, 0}).find("blocked") != std::string::npos);
+  CHECK(session::describeCell(scene, {3, 0}).find("not sensed") != std::string::npos);
 }
 
 TEST_CASE("describeCell gives a terrain cell's cost and letter", "[render]") {
@@ -246,13 +246,13 @@ TEST_CASE("describeCell gives a terrain cell's cost and letter", "[render]") {
   letters.set('s', 3);
   GridScene scene;
   scene.world = &grid;
-  CHECK(describeCell(scene, {1, 0}) == "(1,0) free cost=3");
+  CHECK(session::describeCell(scene, {1, 0}) == "(1,0) free cost=3");
   scene.terrainLetters = &letters;
-  CHECK(describeCell(scene, {1, 0}) == "(1,0) free cost=3 's'");
-  CHECK(describeCell(scene, {0, 0}) == "(0,0) free cost=1 '.'");
+  CHECK(session::describeCell(scene, {1, 0}) == "(1,0) free cost=3 's'");
+  CHECK(session::describeCell(scene, {0, 0}) == "(0,0) free cost=1 '.'");
   Grid unit(4, 1);
   scene.world = &unit;
-  CHECK(describeCell(scene, {1, 0}) == "(1,0) free");  // unit costs: as before
+  CHECK(session::describeCell(scene, {1, 0}) == "(1,0) free");  // unit costs: as before
 }
 
 TEST_CASE("cell colours: flags, unknown cells dimmed, belief differences dimmed", "[render]") {
@@ -320,7 +320,7 @@ TEST_CASE("an unchanged revision skips the recolour, changed rows reach the text
   Grid world(10, 10);
   GridScene scene;
   scene.world = &world;
-  scene.revision = nextSceneRevision();
+  scene.revision = session::nextSceneRevision();
   DrawStyle st;
   st.showGridLines = false;
   GridRenderer r;
@@ -344,7 +344,7 @@ TEST_CASE("an unchanged revision skips the recolour, changed rows reach the text
   world.setBlocked(Point{4, 7}, true);
   CHECK(at(draw(r), xf.cellCenter({4, 7})) == st.theme.freeCell);
   // A new revision: only rows 7..7 change, and the frame shows them.
-  scene.revision = nextSceneRevision();
+  scene.revision = session::nextSceneRevision();
   const std::vector<uint8_t> after = draw(r);
   CHECK(r.uploads() == 2);
   CHECK(at(after, xf.cellCenter({4, 7})) == st.theme.blockedCell);
@@ -352,7 +352,7 @@ TEST_CASE("an unchanged revision skips the recolour, changed rows reach the text
   GridRenderer fresh;
   CHECK(draw(fresh) == after);
   // A new revision with the same colours sends nothing.
-  scene.revision = nextSceneRevision();
+  scene.revision = session::nextSceneRevision();
   draw(r);
   CHECK(r.uploads() == 2);
   // Revision 0 always recolours: a change shows at once.
@@ -364,7 +364,7 @@ TEST_CASE("an unchanged revision skips the recolour, changed rows reach the text
   CHECK(at(zero, xf.cellCenter({9, 9})) == st.theme.blockedCell);
   CHECK(r.uploads() == 3);
   // A theme change recolours even under the same revision.
-  scene.revision = nextSceneRevision();
+  scene.revision = session::nextSceneRevision();
   draw(r);
   st.theme = Theme::light();
   CHECK(at(draw(r), xf.cellCenter({5, 5})) == st.theme.freeCell);

@@ -1,7 +1,7 @@
 // replan-cli render: runs one or more planners through a navigation (side by
 // side, stepped together) and writes PNG frames drawn headlessly (OSMesa)
 // with the same render/ code as the GUI. With --lesson the lesson sets up
-// the run and render::LessonPlayer steps it, as the GUI plays it.
+// the run and session::LessonPlayer steps it, as the GUI plays it.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -33,7 +33,7 @@
 #include "replan/registry.h"
 #include "replan/render/caption.h"
 #include "replan/render/draw.h"
-#include "replan/render/lesson_player.h"
+#include "replan/session/lesson_player.h"
 #include "replan/world_changes.h"
 #include "video_out.h"
 #include "async_video_writer.h"
@@ -165,7 +165,7 @@ int run(const Args& args) {
   auto makePanes = [&] {
     std::vector<std::unique_ptr<headless::NavPane>> made;
     for (size_t i = 0; i < infos.size(); ++i)
-      made.push_back(lesson ? render::LessonPlayer::makeSession(*lesson, i)
+      made.push_back(lesson ? session::LessonPlayer::makeSession(*lesson, i)
                             : std::make_unique<headless::NavPane>(*infos[i], world, start, goal, searches[i],
                                                                   navOptions, changes));
     return made;
@@ -180,13 +180,13 @@ int run(const Args& args) {
   uint64_t frames = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = processCpuSeconds();
-  const render::LessonPlayer* shownLesson = nullptr;  // whose caption the frames show
+  const session::LessonPlayer* shownLesson = nullptr;  // whose caption the frames show
   // Per pane, the lesson's at_step changes its navigator refused (the at_move
   // ones are the pane's own refused()).
   std::vector<std::vector<WorldChange>> refusedAtStep(infos.size());
   // keepUpdated: the next frame shows this step's highlights again (a pause held).
   auto writeFrame = [&](bool keepUpdated) {
-    std::vector<render::GridScene> scenes;
+    std::vector<session::GridScene> scenes;
     for (auto& p : panes) scenes.push_back(p->scene());
     std::vector<render::PaneInput> inputs;
     for (size_t i = 0; i < panes.size(); ++i) inputs.push_back({&scenes[i], &renderers[i], {}});
@@ -248,9 +248,9 @@ int run(const Args& args) {
   // --every ticks and at every pause, held for --pause-frames frames (the
   // pause's own frame included), then the export resumes.
   auto playLesson = [&](std::vector<std::unique_ptr<headless::NavPane>>& ps, const FrameFn& frame) {
-    std::vector<render::RunSession*> sessions;
+    std::vector<session::RunSession*> sessions;
     for (auto& p : ps) sessions.push_back(p.get());
-    render::LessonPlayer player(*lesson, std::move(sessions));
+    session::LessonPlayer player(*lesson, std::move(sessions));
     shownLesson = &player;
     uint64_t ticks = 0, ticksSinceFrame = 1, emitted = 0;
     auto emit = [&](bool keepUpdated) {
@@ -329,7 +329,7 @@ int run(const Args& args) {
                 << " refused (" << c.cell.x << "," << c.cell.y << ": the agent's cell or the goal)\n";
     const NavigationResult r = p->navigator().result();
     std::cerr << "replan-cli render: " << p->info().id << ": " << phaseName(p->navigator().phase())
-              << ", " << r.moves << " moves, cost " << render::formatValue(r.cost) << ", " << r.expanded
+              << ", " << r.moves << " moves, cost " << session::formatValue(r.cost) << ", " << r.expanded
               << " expansions, " << r.searches << " searches\n";
   }
   // CPU per frame as well: on a shared machine the wall-clock rate mostly

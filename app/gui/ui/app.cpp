@@ -191,10 +191,10 @@ render::DrawStyle App::drawStyle() const {
   return s;
 }
 
-render::GridScene App::sceneFor(int i) const {
+session::GridScene App::sceneFor(int i) const {
   const RunController& run = pane(i);
-  render::GridScene s;
-  if (const render::RunSession* session = run.session()) {
+  session::GridScene s;
+  if (const session::RunSession* session = run.session()) {
     s = session->scene();  // the same scene `replan-cli render` draws
   } else {
     s.world = &doc_.grid;

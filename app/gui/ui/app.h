@@ -22,7 +22,7 @@
 #include "replan/lesson.h"
 #include "replan/render/draw.h"
 #include "replan/render/fonts.h"
-#include "replan/render/lesson_player.h"
+#include "replan/session/lesson_player.h"
 #include "run_controller.h"
 #include "run_scheduler.h"
 #include "settings.h"
@@ -183,7 +183,7 @@ class App {
   const render::GridTransform& paneTransform(int i) const { return paneView(i).xf; }
   const render::Rect& paneGridArea(int i) const { return paneView(i).gridArea; }
   // What pane i draws now, and its renderer (cell colours of the last frame).
-  render::GridScene paneScene(int i) const { return sceneFor(i); }
+  session::GridScene paneScene(int i) const { return sceneFor(i); }
   const render::GridRenderer& paneRenderer(int i) const { return paneView(i).renderer; }
   const render::ViewState& view() const { return view_; }
   // The first line of the hover tooltip over pane i's cell: "(3,4)  free, cost 3 's', start".
@@ -219,7 +219,7 @@ class App {
   // before its runs start. Editing the map keeps it (a replay starts on the
   // edited map); another map, a new grid, other planners or options close it.
   const Lesson* lesson() const { return scheduler_.lesson(); }
-  const render::LessonPlayer* lessonPlayer() const { return scheduler_.player(); }
+  const session::LessonPlayer* lessonPlayer() const { return scheduler_.player(); }
   // The caption line the last frame drew over the panes.
   const std::string& captionDrawn() const { return lastCaptionDrawn_; }
   // The rows the Help window drew in the last frame (empty when it is closed).
@@ -259,7 +259,7 @@ class App {
   void inform(std::string m);          // status line and Messages
   void reportError(std::string m);     // status line, Messages and stderr, in full
   void applyRunConfig(const std::function<void(RunConfig&)>& change);
-  render::GridScene sceneFor(int pane) const;
+  session::GridScene sceneFor(int pane) const;
   render::DrawStyle drawStyle() const;
   Notes notes();  // the status line, Messages and stderr, for the parts
   void applyStyle();

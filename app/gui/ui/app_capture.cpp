@@ -46,7 +46,7 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
     w = std::max(64, static_cast<int>(area.width() + 2 * pad));
     h = std::max(64, static_cast<int>(area.height() + legendHeight(w) + 3 * pad));
   }
-  const render::LessonPlayer* player = lessonPlayer();
+  const session::LessonPlayer* player = lessonPlayer();
   // The caption takes the top of the panes' area, as drawLessonCaption does on screen.
   const float captionH = lesson() ? render::captionHeight(style) + 4.0f : 0.0f;
   const render::Rect panesRect{{pad, pad + captionH}, {pad + area.width(), pad + area.height()}};

@@ -1,7 +1,7 @@
 // Lessons in the GUI (replan/lesson.h): opening one (command line, File >
 // Open, recent files: all through openFile) sets up the map, the panes, the
 // run options and the speed as the lesson says and plays it through
-// render::LessonPlayer, the same stepping as `replan-cli render --lesson`.
+// session::LessonPlayer, the same stepping as `replan-cli render --lesson`.
 // A bad lesson is an error message (file:line) and changes nothing.
 #include <filesystem>
 #include <utility>

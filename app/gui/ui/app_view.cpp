@@ -8,7 +8,7 @@
 
 #include "app.h"
 #include "panels.h"
-#include "replan/render/scene.h"
+#include "replan/session/scene.h"
 
 namespace replan::ui {
 
@@ -90,8 +90,8 @@ void App::drawGridWindow(const render::Rect& area) {
   for (int i = 0; i < paneCount(); ++i) {
     PaneView& p = paneView(i);
     p.rect = rects[static_cast<size_t>(i)];
-    const render::GridScene scene = [&] {
-      render::GridScene s = sceneFor(i);
+    const session::GridScene scene = [&] {
+      session::GridScene s = sceneFor(i);
       // Show a dragged start/goal where it would land.
       if (dragPane_ >= 0 && dragTarget_ && drag_ == Drag::MoveStart) s.start = *dragTarget_;
       if (dragPane_ >= 0 && dragTarget_ && drag_ == Drag::MoveGoal) s.goal = *dragTarget_;

@@ -7,7 +7,7 @@
 
 #include "replan/generators.h"
 #include "replan/map_io.h"
-#include "replan/render/scene.h"
+#include "replan/session/scene.h"
 
 namespace replan::ui {
 
@@ -16,7 +16,7 @@ Document::Document() : grid(roomsWithDoors(40, 28, 42)), start{1, 1}, goal{38, 2
   touch();
 }
 
-void Document::touch() { revision = render::nextSceneRevision(); }
+void Document::touch() { revision = session::nextSceneRevision(); }
 
 std::string Document::displayName() const {
   return path.empty() ? std::string("untitled") : std::filesystem::path(path).filename().string();

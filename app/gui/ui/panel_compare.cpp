@@ -8,12 +8,12 @@
 
 #include "app.h"
 #include "panels.h"
-#include "replan/render/scene.h"
+#include "replan/session/scene.h"
 
 namespace replan::ui {
 
 namespace {
-std::string fmt(double v) { return render::formatValue(v); }
+std::string fmt(double v) { return session::formatValue(v); }
 }  // namespace
 
 void drawCellTooltip(const App& app, int i, Point cell) {
@@ -31,7 +31,7 @@ void drawCellTooltip(const App& app, int i, Point cell) {
       if (v.flags & kOpen) ImGui::Text("key = [%s; %s]", fmt(v.key.k1).c_str(), fmt(v.key.k2).c_str());
       else ImGui::TextDisabled("key: not in the queue");
     }
-    const std::string flags = render::describeFlags(*planner, v.flags);
+    const std::string flags = session::describeFlags(*planner, v.flags);
     if (!flags.empty()) ImGui::TextDisabled("%s", flags.c_str());
   }
   ImGui::EndTooltip();

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "replan/render/scene.h"
+#include "replan/session/scene.h"
 
 #include "app.h"
 #include "panel_widgets.h"
@@ -236,7 +236,7 @@ void drawMetrics(App& app) {
     row("Generated", std::to_string(r.generated));
     row("Searches", std::to_string(r.searches));
     row("Moves", std::to_string(r.moves));
-    row("Trajectory cost", render::formatValue(r.cost));
+    row("Trajectory cost", session::formatValue(r.cost));
     char ms[32];
     std::snprintf(ms, sizeof ms, "%.3f ms", r.planningMillis);
     row("Planning time", ms);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "replan/render/scene.h"
+#include "replan/session/scene.h"
 
 #include "app.h"
 #include "panel_widgets.h"
@@ -101,7 +101,7 @@ std::vector<std::string> summaryLines(const App& app) {
         bi = i;
       }
     }
-    if (bi >= 0) lines.push_back(std::string(what) + ": " + app.pane(bi).displayName() + " (" + render::formatValue(bv) + ")");
+    if (bi >= 0) lines.push_back(std::string(what) + ": " + app.pane(bi).displayName() + " (" + session::formatValue(bv) + ")");
   };
   best("Fewest expansions", [](const NavigationResult& r) { return static_cast<double>(r.expanded); });
   best("Cheapest trajectory", [](const NavigationResult& r) { return r.cost; });

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "replan/render/scene.h"
+#include "replan/session/scene.h"
 
 namespace replan::ui {
 
@@ -64,7 +64,7 @@ bool RunController::start(const Grid& world, Point start, Point goal, const Sear
     if (!described) throw std::invalid_argument("unknown planner '" + config_.plannerId + "'");
     if (!described->supports(world.connectivity()))
       throw std::invalid_argument("needs 8-connected grids (set Moves to 8)");
-    session_ = std::make_unique<render::RunSession>(*described, world, start, goal, search, navigation,
+    session_ = std::make_unique<session::RunSession>(*described, world, start, goal, search, navigation,
                                                     std::move(changes));
   } catch (const std::exception& e) {
     session_.reset();
@@ -92,7 +92,7 @@ bool RunController::guarded(F&& action) {
 }
 
 void RunController::stop() {
-  revision_ = render::nextSceneRevision();
+  revision_ = session::nextSceneRevision();
   session_.reset();
   failed_ = false;
   error_.clear();
@@ -113,7 +113,7 @@ void RunController::step(Granularity g) {
   const uint64_t moves = session_->navigator().moves();
   const NavPhase phase = session_->navigator().phase();
   guarded([&] {
-    session_->step(g == Granularity::Expansion ? render::StepSize::Expansion : render::StepSize::Move);
+    session_->step(g == Granularity::Expansion ? session::StepSize::Expansion : session::StepSize::Move);
     return true;
   });
   ++steps_;
@@ -151,7 +151,7 @@ void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
       char buf[128];
       std::snprintf(buf, sizeof buf, "agent moves to %s (move %llu, cost so far %s)",
                     cellText(nav.trueWorld().index(nav.agent())).c_str(),
-                    static_cast<unsigned long long>(nav.moves()), render::formatValue(nav.result().cost).c_str());
+                    static_cast<unsigned long long>(nav.moves()), session::formatValue(nav.result().cost).c_str());
       note(buf);
     }
   }
@@ -160,7 +160,7 @@ void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
     char buf[200];
     if (nav.phase() == NavPhase::Reached)
       std::snprintf(buf, sizeof buf, "goal reached: %llu moves, cost %s, %llu expansions in %llu searches",
-                    static_cast<unsigned long long>(r.moves), render::formatValue(r.cost).c_str(),
+                    static_cast<unsigned long long>(r.moves), session::formatValue(r.cost).c_str(),
                     static_cast<unsigned long long>(r.expanded), static_cast<unsigned long long>(r.searches));
     else if (nav.phase() == NavPhase::Unreachable)
       std::snprintf(buf, sizeof buf, "the goal is unreachable: %llu moves made", static_cast<unsigned long long>(r.moves));
@@ -207,7 +207,7 @@ void RunController::narrateEvents(const std::vector<Event>& events) {
     scanned = 0;
     if (raised > 0) {
       note("h raised on " + std::to_string(raised) + (raised == 1 ? " cell" : " cells") + " (e.g. " +
-           cellText(lastRaise.cell) + " to h=" + render::formatValue(lastRaise.h) + ")");
+           cellText(lastRaise.cell) + " to h=" + session::formatValue(lastRaise.h) + ")");
       raised = 0;
     }
   };
@@ -215,7 +215,7 @@ void RunController::narrateEvents(const std::vector<Event>& events) {
     switch (e.type) {
       case EventType::Generated:
         if (!pending.empty()) ++generated;
-        else note("open " + cellText(e.cell) + ": g=" + render::formatValue(e.g) + ", h=" + render::formatValue(e.h));
+        else note("open " + cellText(e.cell) + ": g=" + session::formatValue(e.g) + ", h=" + session::formatValue(e.h));
         break;
       case EventType::HeuristicUpdated:
         if (!pending.empty()) flush();
@@ -224,8 +224,8 @@ void RunController::narrateEvents(const std::vector<Event>& events) {
         break;
       case EventType::Expanded:
         flush();
-        pending = "expand " + cellText(e.cell) + ": g=" + render::formatValue(e.g) + ", h=" + render::formatValue(e.h) +
-                  ", f=" + render::formatValue(e.g + e.h);
+        pending = "expand " + cellText(e.cell) + ": g=" + session::formatValue(e.g) + ", h=" + session::formatValue(e.h) +
+                  ", f=" + session::formatValue(e.g + e.h);
         break;
       case EventType::SearchStarted:
         flush();
@@ -235,7 +235,7 @@ void RunController::narrateEvents(const std::vector<Event>& events) {
         flush();
         // The event carries the cost: by the time the log is written the
         // planner may have started its next repair.
-        note("path found to " + cellText(e.cell) + ": cost " + render::formatValue(e.g));
+        note("path found to " + cellText(e.cell) + ": cost " + session::formatValue(e.g));
         break;
       case EventType::NoPath:
         flush();
@@ -246,15 +246,15 @@ void RunController::narrateEvents(const std::vector<Event>& events) {
         break;
       case EventType::FrontiersMet:
         flush();
-        note("the frontiers meet at " + cellText(e.cell) + ": a path of cost " + render::formatValue(e.g));
+        note("the frontiers meet at " + cellText(e.cell) + ": a path of cost " + session::formatValue(e.g));
         break;
       case EventType::IterationStarted:
         flush();
-        note("new iteration: depth-first search up to f = " + render::formatValue(e.g));
+        note("new iteration: depth-first search up to f = " + session::formatValue(e.g));
         break;
       case EventType::SolutionImproved:
         flush();
-        note("solution of cost " + render::formatValue(e.g) + " (at most " + render::formatValue(e.h) +
+        note("solution of cost " + session::formatValue(e.g) + " (at most " + session::formatValue(e.h) +
              " x optimal)");
         break;
       case EventType::WorkBoundReached:

@@ -1,5 +1,5 @@
 // One planner run in the GUI: the options the panels set (RunConfig), the
-// run itself (a render::RunSession, the same the exporter uses: stepping,
+// run itself (a session::RunSession, the same the exporter uses: stepping,
 // edits, counters, highlighted cells, the pane's scene), and what only the
 // panels show: a narration of the events, the last step's kind (pseudo-code
 // line), the expansions of every search, and a planner error ending the run.
@@ -16,7 +16,7 @@
 #include "replan/navigator.h"
 #include "replan/planner.h"
 #include "replan/registry.h"
-#include "replan/render/run_session.h"
+#include "replan/session/run_session.h"
 
 namespace replan::ui {
 
@@ -86,9 +86,9 @@ class RunController {
   void markWorldChanged() { lastStep_ = StepKind::WorldChanged; hasLastStep_ = true; }
 
   // The run; nullptr before start() and after stop() or a failed start.
-  const render::RunSession* session() const { return session_.get(); }
+  const session::RunSession* session() const { return session_.get(); }
   // For the lesson player, which applies a lesson's changes through the session.
-  render::RunSession* lessonSession() { return session_.get(); }
+  session::RunSession* lessonSession() { return session_.get(); }
   const Navigator* navigator() const { return session_ ? &session_->navigator() : nullptr; }
   const Planner* planner() const { return session_ ? &session_->planner() : nullptr; }
   NavigationResult result() const { return session_ ? session_->navigator().result() : NavigationResult{}; }
@@ -101,7 +101,7 @@ class RunController {
   const std::vector<float>& expansionsPerSearch() const { return perSearch_; }
   uint64_t stepsTaken() const { return steps_; }
   // Changes whenever what the pane draws from this run may have changed
-  // (render::GridScene::revision).
+  // (session::GridScene::revision).
   uint64_t revision() const { return session_ ? session_->revision() : revision_; }
 
  private:
@@ -114,7 +114,7 @@ class RunController {
   std::string cellText(Cell c) const;
 
   RunConfig config_;
-  std::unique_ptr<render::RunSession> session_;
+  std::unique_ptr<session::RunSession> session_;
   bool failed_ = false;
   std::string error_;
   bool narrate_ = true;

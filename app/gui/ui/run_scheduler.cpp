@@ -253,7 +253,7 @@ void RunScheduler::startLessonRuns() {
   played.world = doc_.grid;
   played.start = doc_.start;
   played.goal = doc_.goal;
-  std::vector<render::RunSession*> sessions;
+  std::vector<session::RunSession*> sessions;
   for (size_t i = 0; i < runs_.size() && i < played.panes.size(); ++i) {
     RunController& r = *runs_[i];
     const LessonPane& p = played.panes[i];
@@ -263,10 +263,10 @@ void RunScheduler::startLessonRuns() {
     }
     sessions.push_back(r.lessonSession());
   }
-  render::LessonPlayer::Driver driver;
+  session::LessonPlayer::Driver driver;
   driver.step = [this](size_t i) { runs_[i]->step(Granularity::Expansion); };
   driver.done = [this](size_t i) { return runs_[i]->done(); };
-  player_ = std::make_unique<render::LessonPlayer>(std::move(played), std::move(sessions), std::move(driver));
+  player_ = std::make_unique<session::LessonPlayer>(std::move(played), std::move(sessions), std::move(driver));
   refusalsNoted_.assign(runs_.size(), {});
   noteLessonPause();
 }
@@ -297,7 +297,7 @@ void RunScheduler::noteRefusals() {
   refusalsNoted_.resize(runs_.size());
   const std::string file = fs::path(lesson_->file).filename().string();
   for (size_t i = 0; i < runs_.size() && i < player_->paneCount(); ++i) {
-    const render::RunSession* session = runs_[i]->session();
+    const session::RunSession* session = runs_[i]->session();
     if (!session) continue;
     auto report = [&](const std::vector<WorldChange>& refused, size_t& noted) {
       for (; noted < refused.size(); ++noted) {

@@ -1,7 +1,7 @@
 // The panes' runs and how they advance together: play, pause, run to the
 // end, single steps by expansion or agent move, compare mode's lockstep (every
 // pane steps once per step), the frame budget (StepPacer), and a lesson's
-// playback through render::LessonPlayer (its changes, captions and pauses).
+// playback through session::LessonPlayer (its changes, captions and pauses).
 // It runs on the document the App edits and never draws.
 #pragma once
 
@@ -14,7 +14,7 @@
 #include "document.h"
 #include "notes.h"
 #include "replan/lesson.h"
-#include "replan/render/lesson_player.h"
+#include "replan/session/lesson_player.h"
 #include "run_controller.h"
 #include "step_pacer.h"
 
@@ -84,7 +84,7 @@ class RunScheduler {
   void closeLesson(const std::string& why);
   const Lesson* lesson() const { return lesson_.get(); }
   // nullptr while no lesson runs (also before its runs start).
-  const render::LessonPlayer* player() const { return player_.get(); }
+  const session::LessonPlayer* player() const { return player_.get(); }
 
  private:
   void startRuns();
@@ -111,7 +111,7 @@ class RunScheduler {
   std::optional<float> lessonSpeed_;
   StepPacer pacer_;
   std::unique_ptr<Lesson> lesson_;
-  std::unique_ptr<render::LessonPlayer> player_;  // over the panes' sessions, while they run the lesson
+  std::unique_ptr<session::LessonPlayer> player_;  // over the panes' sessions, while they run the lesson
   struct Reported {
     size_t atMove = 0, atStep = 0;
   };

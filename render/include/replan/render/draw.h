@@ -14,11 +14,17 @@
 
 #include "replan/registry.h"
 #include "replan/render/fonts.h"
-#include "replan/render/scene.h"
+#include "replan/session/scene.h"
 #include "replan/render/theme.h"
 #include "replan/render/view.h"
 
 namespace replan::render {
+
+// The scene model lives in the GL-free session layer; render draws it.
+using session::Counters;
+using session::GridScene;
+using session::formatValue;
+
 
 struct DrawStyle {
   Theme theme = Theme::dark();

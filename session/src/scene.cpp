@@ -1,10 +1,10 @@
-#include "replan/render/scene.h"
+#include "replan/session/scene.h"
 
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 
-namespace replan::render {
+namespace replan::session {
 
 uint64_t nextSceneRevision() {
   static std::atomic<uint64_t> next{1};
@@ -71,4 +71,4 @@ std::string describeCell(const GridScene& scene, Point p) {
   return s;
 }
 
-}  // namespace replan::render
+}  // namespace replan::session

@@ -18,11 +18,11 @@
 
 #include "replan/navigator.h"
 #include "replan/registry.h"
-#include "replan/render/changed_cells.h"
-#include "replan/render/scene.h"
+#include "replan/session/changed_cells.h"
+#include "replan/session/scene.h"
 #include "replan/world_changes.h"
 
-namespace replan::render {
+namespace replan::session {
 
 enum class RunMode : uint8_t {
   Navigate,  // the agent walks to the goal (NavigatorOptions: known or unknown world)
@@ -128,4 +128,4 @@ class RunSession {
   uint64_t revision_ = 0;
 };
 
-}  // namespace replan::render
+}  // namespace replan::session

@@ -1,4 +1,4 @@
-// render::RunSession, the run behind a GUI pane and an exported pane: which
+// session::RunSession, the run behind a GUI pane and an exported pane: which
 // cells it highlights, its counters after a goal move, scripted changes in
 // every step size, and the work hook a lesson's changes by expansion use.
 #include <catch2/catch.hpp>
@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "replan/registry.h"
-#include "replan/render/run_session.h"
+#include "replan/session/run_session.h"
 
 using namespace replan;
-using render::RunSession;
-using render::StepSize;
+using session::RunSession;
+using session::StepSize;
 
 namespace {
 
@@ -39,7 +39,7 @@ TEST_CASE("a step highlights the cells its events drew anew, each once, not the 
   run.step(StepSize::Expansion);
   std::set<Cell> expected;
   for (const Event& e : run.lastEvents())
-    if (render::eventChangesCell(e.type)) expected.insert(e.cell);
+    if (session::eventChangesCell(e.type)) expected.insert(e.cell);
   REQUIRE_FALSE(expected.empty());
   CHECK(sorted(run.updated()) == std::vector<Cell>(expected.begin(), expected.end()));
 
@@ -73,16 +73,16 @@ TEST_CASE("counters stay cumulative over a goal move", "[render][session]") {
   RunSession run(*findPlanner("astar"), g, {0, 1}, {11, 1});
   run.step(StepSize::Move);
   run.step(StepSize::Move);
-  const render::RunCounters before = run.counters();
+  const session::RunCounters before = run.counters();
   REQUIRE(before.moves == 2);
   REQUIRE(run.moveGoal({5, 2}));
   run.step(StepSize::Expansion);
-  const render::RunCounters after = run.counters();
+  const session::RunCounters after = run.counters();
   CHECK(after.searches == before.searches + 1);
   CHECK(after.expansions > before.expansions);  // the planner's own count restarted with the new goal
   CHECK(run.planner().stats().expanded < after.expansions);
   CHECK(after.moves == 2);
-  const render::GridScene s = run.scene();
+  const session::GridScene s = run.scene();
   REQUIRE(s.counters);
   CHECK(s.counters->expansions == after.expansions);
   CHECK(s.counters->searches == after.searches);
@@ -139,7 +139,7 @@ TEST_CASE("a search-only run ends with the search, never moves, and searches aga
   Grid g(14, 9, Connectivity::Eight);
   for (int y = 0; y < 7; ++y) g.setBlocked(Point{6, y}, true);
   const Point start{1, 1}, goal{12, 1};
-  RunSession run(*findPlanner("astar"), g, start, goal, {}, unknownWorld(), {}, render::RunMode::Search);
+  RunSession run(*findPlanner("astar"), g, start, goal, {}, unknownWorld(), {}, session::RunMode::Search);
   CHECK(run.navigator().options().knownWorld);  // a search sees the whole map
   CHECK(run.statusText() == "searching");
   for (int i = 0; i < 10000 && !run.done(); ++i) run.step(StepSize::Expansion);
@@ -148,12 +148,12 @@ TEST_CASE("a search-only run ends with the search, never moves, and searches aga
   auto fresh = makePlanner("astar");
   fresh->reset({&g, start, goal, {}});
   fresh->run();
-  const render::RunCounters c = run.counters();
+  const session::RunCounters c = run.counters();
   CHECK(c.expansions == fresh->stats().expanded);
   CHECK(c.cost == Approx(fresh->pathCost()));
   CHECK(c.moves == 0);
   CHECK(run.statusText() == "found");
-  const render::GridScene s = run.scene();
+  const session::GridScene s = run.scene();
   CHECK_FALSE(s.agent);
   CHECK(s.trail.empty());
   REQUIRE_FALSE(s.plan.empty());

@@ -1,9 +1,9 @@
-#include "replan/render/run_session.h"
+#include "replan/session/run_session.h"
 
 #include <stdexcept>
 #include <utility>
 
-namespace replan::render {
+namespace replan::session {
 
 // Scope of one call that changes the run. The outermost clears the events of
 // the call before; every one, also when the call throws, collects the
@@ -202,4 +202,4 @@ GridScene RunSession::scene() const {
 
 void RunSession::touch() { revision_ = nextSceneRevision(); }
 
-}  // namespace replan::render
+}  // namespace replan::session

@@ -1,11 +1,11 @@
-#include "replan/render/lesson_player.h"
+#include "replan/session/lesson_player.h"
 
 #include <stdexcept>
 #include <utility>
 
 #include "replan/registry.h"
 
-namespace replan::render {
+namespace replan::session {
 
 std::unique_ptr<RunSession> LessonPlayer::makeSession(const Lesson& lesson, size_t i) {
   const LessonPane& pane = lesson.panes.at(i);
@@ -141,4 +141,4 @@ void LessonPlayer::fireSharedEvents(bool force) {
   }
 }
 
-}  // namespace replan::render
+}  // namespace replan::session

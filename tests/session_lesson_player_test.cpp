@@ -1,4 +1,4 @@
-// render::LessonPlayer: a played lesson is the same run as the one scripted
+// session::LessonPlayer: a played lesson is the same run as the one scripted
 // by hand on RunSession (changes by move through its script, changes by
 // expansion step after that step), pane by pane; captions, pauses (all panes
 // at the pause's moment), resume and the end.
@@ -11,12 +11,12 @@
 
 #include "replan/lesson.h"
 #include "replan/registry.h"
-#include "replan/render/lesson_player.h"
+#include "replan/session/lesson_player.h"
 
 using namespace replan;
-using render::LessonPlayer;
-using render::RunSession;
-using render::StepSize;
+using session::LessonPlayer;
+using session::RunSession;
+using session::StepSize;
 
 namespace {
 
@@ -35,7 +35,7 @@ std::vector<uint8_t> flags(const Planner& p, Cell n) {
 // The two panes show the same thing: world, belief, what is sensed, agent,
 // trail, plans, highlighted cells, counters, status and the planner's cells.
 void requireSameScene(const RunSession& played, const RunSession& byHand) {
-  const render::GridScene a = played.scene(), b = byHand.scene();
+  const session::GridScene a = played.scene(), b = byHand.scene();
   REQUIRE(*a.world == *b.world);
   REQUIRE(*a.belief == *b.belief);
   REQUIRE(std::equal(a.sensedMask.begin(), a.sensedMask.end(), b.sensedMask.begin(), b.sensedMask.end()));
@@ -181,7 +181,7 @@ struct Stand {
 Stand standOf(const LessonPlayer& p) {
   Stand s;
   for (size_t i = 0; i < p.paneCount(); ++i) {
-    const render::RunCounters& c = p.session(i).counters();
+    const session::RunCounters& c = p.session(i).counters();
     s.steps.push_back(p.steps(i));
     s.moves.push_back(c.moves);
     s.expansions.push_back(c.expansions);

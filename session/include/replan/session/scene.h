@@ -12,7 +12,7 @@
 #include "replan/registry.h"
 #include "replan/terrain_costs.h"
 
-namespace replan::render {
+namespace replan::session {
 
 struct Counters {
   uint64_t expansions = 0;
@@ -75,4 +75,4 @@ std::string describeFlags(const PlannerInfo* info, uint8_t flags);
 // cell adds its cost and letter (scene.terrainLetters), "(3,4) free cost=3 's'".
 std::string describeCell(const GridScene& scene, Point p);
 
-}  // namespace replan::render
+}  // namespace replan::session

@@ -10,7 +10,7 @@
 #include "replan/grid.h"
 #include "replan/planner.h"
 
-namespace replan::render {
+namespace replan::session {
 
 // True for the events that change how their cell is drawn: its colour (open,
 // closed, scanned by a jump, meeting cell) or its numbers (g, h, rhs). The
@@ -49,4 +49,4 @@ class ChangedCells {
   std::vector<uint8_t> marked_;
 };
 
-}  // namespace replan::render
+}  // namespace replan::session

@@ -37,9 +37,9 @@
 #include <vector>
 
 #include "replan/lesson.h"
-#include "replan/render/run_session.h"
+#include "replan/session/run_session.h"
 
-namespace replan::render {
+namespace replan::session {
 
 class LessonPlayer {
  public:
@@ -112,4 +112,4 @@ class LessonPlayer {
   uint64_t playerSteps_ = 0;
 };
 
-}  // namespace replan::render
+}  // namespace replan::session
