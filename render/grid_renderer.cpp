@@ -67,6 +67,8 @@ bool plannerMatches(const GridScene& s) {
   return g && g->width() == s.world->width() && g->height() == s.world->height();
 }
 
+constexpr size_t kPolylinePiece = 4096;
+
 // The centres of `cells` as a polyline.
 void addCellPolyline(ImDrawList* dl, const GridTransform& xf, const Grid& grid, std::span<const Cell> cells,
                      ImU32 col, float thickness) {
@@ -77,7 +79,13 @@ void addCellPolyline(ImDrawList* dl, const GridTransform& xf, const Grid& grid, 
     if (c < 0 || c >= grid.cellCount()) continue;
     pts.push_back(xf.cellCenter(grid.point(c)));
   }
-  if (pts.size() >= 2) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, ImDrawFlags_None, thickness);
+  // One AddPolyline reserves all its vertices at once (4 per point when thick
+  // and anti-aliased), which must stay within one 16-bit index range: a long
+  // plan or trail goes as pieces sharing their end points.
+  for (size_t from = 0; from + 1 < pts.size(); from += kPolylinePiece - 1) {
+    const size_t count = std::min(kPolylinePiece, pts.size() - from);
+    dl->AddPolyline(pts.data() + from, static_cast<int>(count), col, ImDrawFlags_None, thickness);
+  }
 }
 
 // How much of a cell the block of numbers may take: height and width.

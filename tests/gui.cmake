@@ -28,6 +28,10 @@ if(TARGET replan)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_smoke_test.sh $<TARGET_FILE:replan>
                      ${CMAKE_CURRENT_BINARY_DIR}/gui_smoke ${PROJECT_SOURCE_DIR}/assets/maps/demo.map)
     set_tests_properties(gui_smoke PROPERTIES TIMEOUT 180)
+    add_test(NAME gui_large_mesh
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_large_mesh_test.sh $<TARGET_FILE:replan>
+                     ${CMAKE_CURRENT_BINARY_DIR}/gui_large_mesh ${PROJECT_SOURCE_DIR}/assets)
+    set_tests_properties(gui_large_mesh PROPERTIES TIMEOUT 300)
   else()
     message(STATUS "gui_smoke test skipped: needs Xvfb, xdotool and ImageMagick import")
   endif()

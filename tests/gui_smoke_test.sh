@@ -13,47 +13,24 @@ mkdir -p "$out"
 rm -rf "$out/config" "$out"/*.png
 config="$out/config"
 
-xvfb_pid=""
-app_pid=""
-cleanup() {
-  [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null
-  wait 2>/dev/null
-}
-trap cleanup EXIT
-fail() { echo "gui_smoke: FAIL: $*" >&2; [ -f "$out/replan.log" ] && sed 's/^/  replan: /' "$out/replan.log" >&2; exit 1; }
+name=gui_smoke
+source "$(dirname "$0")/support/xvfb_app.sh"
 
-# Xvfb picks a free display itself and writes its number to fd 3.
-exec 3>"$out/display"
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
-xvfb_pid=$!
-exec 3>&-
-for _ in $(seq 100); do [ -s "$out/display" ] && break; sleep 0.1; done
-[ -s "$out/display" ] || fail "Xvfb did not start ($(cat "$out/xvfb.log"))"
-export DISPLAY=":$(head -n1 "$out/display")"
+xvfb_start "$out" 1280x800
 echo "gui_smoke: Xvfb on $DISPLAY"
 
 mkdir -p "$config"
 printf 'screenshot_dir=%s\n' "$out" >"$config/settings.ini"
-REPLAN_CONFIG_DIR="$config" "$bin" ${map:+"$map"} >"$out/replan.log" 2>&1 &
-app_pid=$!
-wid=""
-for _ in $(seq 150); do
-  wid=$(timeout 5 xdotool search --name '^replan' 2>/dev/null | head -n1)
-  [ -n "$wid" ] && break
-  kill -0 "$app_pid" 2>/dev/null || fail "replan exited before opening its window"
-  sleep 0.1
-done
-[ -n "$wid" ] || fail "no replan window after 15 s"
+app_start "$out" "$config" ${map:+"$map"}
+app_window
 echo "gui_smoke: window $wid"
 sleep 1
 if [ -n "$map" ]; then
-  name=$(timeout 5 xdotool getwindowname "$wid")
-  echo "gui_smoke: window title '$name'"
-  case "$name" in *"$(basename "$map")"*) ;; *) fail "the map from the command line is not open (title '$name')" ;; esac
+  title=$(timeout 5 xdotool getwindowname "$wid")
+  echo "gui_smoke: window title '$title'"
+  case "$title" in *"$(basename "$map")"*) ;; *) fail "the map from the command line is not open (title '$title')" ;; esac
 fi
 
-step() { timeout 10 xdotool "$@" || fail "xdotool $* failed"; sleep 0.25; }
 # No window manager: keyboard focus follows the pointer.
 step mousemove 640 420
 # Paint a short wall in the middle of the grid with a slow drag.
@@ -93,13 +70,8 @@ step key Escape     # Cancel
 sleep 0.5
 kill -0 "$app_pid" 2>/dev/null || fail "replan quit after Cancel"
 # SIGTERM (logout) quits without asking, through the autosave.
-kill -TERM "$app_pid"
-for _ in $(seq 100); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$app_pid" 2>/dev/null && fail "replan did not quit within 10 s of SIGTERM"
-wait "$app_pid"
-rc=$?
-app_pid=""
-[ "$rc" -eq 0 ] || fail "replan exited with code $rc"
+app_stop
+[ "$app_rc" -eq 0 ] || fail "replan exited with code $app_rc"
 [ -f "$config/settings.ini" ] || fail "settings.ini was not written"
 [ -f "$config/autosave.map" ] || fail "the unsaved map was not autosaved on quit"
 echo "gui_smoke: OK"

@@ -1,5 +1,6 @@
 // replan: the GUI. A thin GLFW host around replan::ui::App: it opens the
-// window, feeds ImGui through the GLFW + OpenGL2 backends, and renders.
+// window, feeds ImGui through the GLFW + OpenGL2 backends, and renders
+// through render::renderDrawData (large meshes: no 16-bit index limit).
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl2.h>
@@ -15,6 +16,7 @@
 #include "app.h"
 #include "glfw_input.h"
 #include "replan/registry.h"
+#include "replan/render/gl_draw_data.h"
 #include "settings.h"
 
 namespace {
@@ -140,6 +142,7 @@ int main(int argc, char** argv) {
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   replan::gui::installKeyQueue(window);
   ImGui_ImplOpenGL2_Init();
+  replan::render::enableLargeMeshes();
 
   int exitCode = 0;
   {
@@ -179,7 +182,7 @@ int main(int argc, char** argv) {
       glViewport(0, 0, fbw, fbh);
       glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+      replan::render::renderDrawData(ImGui::GetDrawData());
       glfwSwapBuffers(window);
       if (const std::string t = app.windowTitle(); t != title) {
         title = t;

@@ -3,6 +3,8 @@
 #include <GL/osmesa.h>
 #include <backends/imgui_impl_opengl2.h>
 
+#include "replan/render/gl_draw_data.h"
+
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -49,6 +51,7 @@ OffscreenContext::OffscreenContext(int width, int height, const char* fontPath) 
     ImGui::SetCurrentContext(previous);
     throw GraphicsError("the ImGui OpenGL2 backend failed to start");
   }
+  render::enableLargeMeshes();
 }
 
 OffscreenContext::~OffscreenContext() {
@@ -79,7 +82,7 @@ const std::vector<uint8_t>& OffscreenContext::endFrame(ImU32 clear) {
   // Blending would also blend destination alpha below 1 under text edges;
   // keep the image opaque.
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-  ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+  render::renderDrawData(ImGui::GetDrawData());
   glFinish();
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   return pixels_;

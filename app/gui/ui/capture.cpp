@@ -1,9 +1,9 @@
 #include "capture.h"
 
 #include "replan/map_io.h"
+#include "replan/render/gl_draw_data.h"
 
 #include <GL/gl.h>
-#include <backends/imgui_impl_opengl2.h>
 #include <stb_image_write.h>
 
 #include <cstring>
@@ -14,6 +14,7 @@ namespace replan::ui {
 std::vector<uint8_t> captureDrawing(int width, int height, ImU32 clear, const std::function<void(ImDrawList*)>& draw) {
   ImDrawList dl(ImGui::GetDrawListSharedData());
   dl._ResetForNewFrame();
+  dl.Flags |= ImDrawListFlags_AllowVtxOffset;  // render::renderDrawData splits it past 65,536 vertices
   dl.PushTextureID(ImGui::GetIO().Fonts->TexID);
   dl.PushClipRect(ImVec2(0, 0), ImVec2(static_cast<float>(width), static_cast<float>(height)));
   draw(&dl);
@@ -32,7 +33,7 @@ std::vector<uint8_t> captureDrawing(int width, int height, ImU32 clear, const st
   glViewport(0, 0, width, height);
   glClearColor(bg.x, bg.y, bg.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  ImGui_ImplOpenGL2_RenderDrawData(&data);
+  render::renderDrawData(&data);
   glFinish();
 
   std::vector<uint8_t> rows(static_cast<size_t>(width) * height * 4);
