@@ -1,6 +1,6 @@
 // session::RunSession, the run behind a GUI pane and an exported pane: which
-// cells it highlights, its counters after a goal move, scripted changes in
-// every step size, and the work hook a lesson's changes by expansion use.
+// cells it highlights, its counters after a goal move, changes applied as one
+// edit, every step size giving the same run, and the work hook.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -11,7 +11,9 @@
 #include "replan/session/run_session.h"
 
 using namespace replan;
+using session::PaneSpec;
 using session::RunSession;
+using session::RunSpec;
 using session::StepSize;
 
 namespace {
@@ -25,6 +27,10 @@ NavigatorOptions worldMode(bool known) {
 }
 NavigatorOptions unknownWorld() { return worldMode(false); }
 
+RunSpec specOf(const std::string& planner, const Grid& g, Point start, Point goal, NavigatorOptions nav = {}) {
+  return RunSpec::plain(g, start, goal, {PaneSpec{planner, {}}}, nav);
+}
+
 std::vector<Cell> sorted(std::vector<Cell> v) {
   std::sort(v.begin(), v.end());
   return v;
@@ -34,7 +40,7 @@ std::vector<Cell> sorted(std::vector<Cell> v) {
 
 TEST_CASE("a step highlights the cells its events drew anew, each once, not the agent's new cell", "[render][session]") {
   const Grid g = corridor();
-  RunSession run(*findPlanner("astar"), g, {0, 1}, {11, 1}, {}, worldMode(true));
+  RunSession run(specOf("astar", g, {0, 1}, {11, 1}, worldMode(true)), 0);
   run.clearUpdated();
   run.step(StepSize::Expansion);
   std::set<Cell> expected;
@@ -51,26 +57,28 @@ TEST_CASE("a step highlights the cells its events drew anew, each once, not the 
   CHECK(run.updated().empty());
 }
 
-TEST_CASE("a scripted change highlights its cell when it changes the world, a refused one is reported", "[render][session]") {
+TEST_CASE("changes highlight the cells they change, a refused one is reported", "[render][session]") {
   const Grid g = corridor();
   const std::vector<WorldChange> changes = {{1, {6, 0}, true, 1, {}}, {1, {11, 1}, true, 2, {}}, {1, {7, 0}, false, 3, {}}};
-  RunSession run(*findPlanner("dstar-lite"), g, {0, 1}, {11, 1}, {}, unknownWorld(), changes);
-  while (run.navigator().moves() == 0) {
-    run.clearUpdated();
-    run.step(StepSize::Expansion);
-  }
+  RunSession run(specOf("dstar-lite", g, {0, 1}, {11, 1}, unknownWorld()), 0);
+  run.step(StepSize::Move);
+  run.clearUpdated();
+  const size_t eventsOfMove = run.lastEvents().size();
+  const std::vector<WorldChange> refused = run.applyChanges(changes);
   const std::vector<Cell>& hl = run.updated();
   CHECK(std::count(hl.begin(), hl.end(), g.index(6, 0)) == 1);     // blocked now
   CHECK(std::count(hl.begin(), hl.end(), g.index(7, 0)) == 0);     // was free already
   CHECK(std::count(hl.begin(), hl.end(), g.index(11, 1)) == 0);    // the goal: refused
-  REQUIRE(run.refused().size() == 1);
-  CHECK(run.refused()[0].line == 2);
+  REQUIRE(refused.size() == 1);
+  CHECK(refused[0].line == 2);
+  REQUIRE(run.refused() == refused);
   CHECK(run.navigator().trueWorld().blocked(6, 0));
+  CHECK(run.lastEvents().size() >= eventsOfMove);  // the changes' events join the step's
 }
 
 TEST_CASE("counters stay cumulative over a goal move", "[render][session]") {
   const Grid g = corridor();
-  RunSession run(*findPlanner("astar"), g, {0, 1}, {11, 1});
+  RunSession run(specOf("astar", g, {0, 1}, {11, 1}), 0);
   run.step(StepSize::Move);
   run.step(StepSize::Move);
   const session::RunCounters before = run.counters();
@@ -88,20 +96,20 @@ TEST_CASE("counters stay cumulative over a goal move", "[render][session]") {
   CHECK(s.counters->searches == after.searches);
 }
 
-TEST_CASE("every step size applies the script at the same moves: the same run", "[render][session]") {
+TEST_CASE("every step size makes the same run", "[render][session]") {
   Grid g(16, 9, Connectivity::Eight);
   for (int y = 1; y < 8; ++y) g.setBlocked(Point{8, y}, true);
-  const std::vector<WorldChange> changes = {{2, {5, 4}, true, 1, {}}, {3, {8, 1}, false, 2, {}}, {5, {10, 6}, true, 3, {}}};
+  g.setBlocked(Point{5, 4}, true);
   auto runWith = [&](StepSize size, bool hook) {
-    auto run = std::make_unique<RunSession>(*findPlanner("dstar-lite"), g, Point{1, 4}, Point{14, 4}, SearchOptions{},
-                                            unknownWorld(), changes);
+    auto run = std::make_unique<RunSession>(specOf("dstar-lite", g, {1, 4}, {14, 4}, unknownWorld()), 0);
     if (hook) run->setWorkHook([](RunSession&) {});
     for (int i = 0; i < 10000 && !run->done(); ++i) run->step(size);
     REQUIRE(run->done());
     return run;
   };
   const auto reference = runWith(StepSize::Expansion, false);
-  for (const StepSize size : {StepSize::Expansion, StepSize::Move, StepSize::ToEnd})
+  REQUIRE(reference->counters().searches > 1);
+  for (const StepSize size : {StepSize::Expansion, StepSize::Move, StepSize::Search, StepSize::ToEnd})
     for (const bool hook : {false, true}) {
       INFO("step size " << static_cast<int>(size) << (hook ? ", with a work hook" : ""));
       const auto run = runWith(size, hook);
@@ -113,9 +121,24 @@ TEST_CASE("every step size applies the script at the same moves: the same run", 
     }
 }
 
+TEST_CASE("a search step ends with the search under way, or the next one", "[render][session]") {
+  Grid g(16, 9, Connectivity::Eight);
+  for (int y = 1; y < 8; ++y) g.setBlocked(Point{8, y}, true);
+  RunSession run(specOf("astar", g, {1, 4}, {14, 4}, unknownWorld()), 0);
+  REQUIRE(run.navigator().phase() == NavPhase::Planning);
+  run.step(StepSize::Search);
+  CHECK(run.navigator().phase() != NavPhase::Planning);
+  CHECK(run.navigator().moves() == 0);  // the first search ended: no move yet
+  const uint64_t searches = run.counters().searches;
+  run.step(StepSize::Search);  // moves until the wall is sensed, then the replan to its end
+  CHECK(run.counters().searches == searches + 1);
+  CHECK(run.navigator().phase() != NavPhase::Planning);
+  CHECK(run.navigator().moves() > 0);
+}
+
 TEST_CASE("the work hook sees every expansion and may change the world at one", "[render][session]") {
   const Grid g(20, 20, Connectivity::Eight);
-  RunSession run(*findPlanner("astar"), g, {1, 10}, {18, 10});
+  RunSession run(specOf("astar", g, {1, 10}, {18, 10}), 0);
   std::vector<uint64_t> seen;
   bool blocked = false;
   run.setWorkHook([&](RunSession& s) {
@@ -139,7 +162,7 @@ TEST_CASE("a search-only run ends with the search, never moves, and searches aga
   Grid g(14, 9, Connectivity::Eight);
   for (int y = 0; y < 7; ++y) g.setBlocked(Point{6, y}, true);
   const Point start{1, 1}, goal{12, 1};
-  RunSession run(*findPlanner("astar"), g, start, goal, {}, unknownWorld(), {}, session::RunMode::Search);
+  RunSession run(specOf("astar", g, start, goal, unknownWorld()), 0, session::RunMode::Search);
   CHECK(run.navigator().options().knownWorld);  // a search sees the whole map
   CHECK(run.statusText() == "searching");
   for (int i = 0; i < 10000 && !run.done(); ++i) run.step(StepSize::Expansion);

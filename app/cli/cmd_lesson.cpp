@@ -1,6 +1,8 @@
 // replan-cli lesson: checks a .lesson file (replan/lesson.h) and prints its
-// summary; --run plays every pane headlessly with the lesson's changes, so a
-// teacher sees where each event fires and whether the agents get there.
+// summary; --run plays it headlessly through session::Playback (the GUI's and
+// the exporter's playback) and tells, pane by pane, where each event fired
+// and whether the agents got there.
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@
 #include "replan/lesson.h"
 #include "replan/navigator.h"
 #include "replan/registry.h"
+#include "replan/session/playback.h"
 
 namespace replan::cli {
 
@@ -45,38 +48,48 @@ std::string picture(const Navigator& nav, const std::vector<uint8_t>& scripted) 
   return out;
 }
 
-void dryRun(const Lesson& lesson, size_t index, bool trail) {
-  const LessonPane& pane = lesson.panes[index];
-  std::unique_ptr<Planner> planner = makePlanner(pane.planner);
-  Navigator nav(lesson.world, lesson.start, lesson.goal, *planner, pane.search, lesson.navigation);
-  LessonCursor cursor(lesson);
-  std::vector<uint8_t> scripted(static_cast<size_t>(lesson.world.cellCount()), 0);
-  uint64_t steps = 0;
-  print("pane %zu: %s\n", index + 1, pane.planner.c_str());
-  for (;;) {
-    for (const LessonEvent* e : cursor.due(nav.moves(), steps)) {
-      std::string note;
-      if (e->kind == LessonEvent::Kind::Change) {
-        const AppliedChanges a = applyLessonChanges(nav, *e);
-        for (const WorldChange& c : e->changes) scripted[static_cast<size_t>(lesson.world.index(c.cell))] = 1;
-        if (!a.refused.empty()) note = " (" + std::to_string(a.refused.size()) + " refused by the navigator)";
-      } else if (!e->text.empty()) {
-        note = " \"" + e->text + "\"";
-      }
-      print("  line %d: %s at move %llu, step %llu, agent (%d,%d), %s%s\n", e->line, kindName(e->kind),
-            static_cast<unsigned long long>(nav.moves()), static_cast<unsigned long long>(steps), nav.agent().x,
-            nav.agent().y, std::string(phaseName(nav.phase())).c_str(), note.c_str());
+// Plays the lesson to its end (every pause passed) and prints each pane's
+// events where they fired, its outcome and, with `trail`, its final world.
+void playThrough(const Lesson& lesson, bool trail) {
+  const size_t n = lesson.panes.size();
+  std::vector<std::string> lines(n);
+  std::vector<std::vector<uint8_t>> scripted(n, std::vector<uint8_t>(static_cast<size_t>(lesson.world.cellCount()), 0));
+  session::Playback::Observer observer;
+  observer.event = [&](const session::Playback& playing, size_t i, const LessonEvent& e,
+                       const std::vector<WorldChange>& refused) {
+    const Navigator& nav = playing.session(i)->navigator();
+    std::string note;
+    if (e.kind == LessonEvent::Kind::Change) {
+      for (const WorldChange& c : e.changes) scripted[i][static_cast<size_t>(lesson.world.index(c.cell))] = 1;
+      if (!refused.empty()) note = " (" + std::to_string(refused.size()) + " refused by the navigator)";
+    } else if (!e.text.empty()) {
+      note = " \"" + e.text + "\"";
     }
-    if (nav.done()) break;
-    nav.stepExpansion();
-    ++steps;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  line %d: %s at move %llu, step %llu, agent (%d,%d), %s", e.line, kindName(e.kind),
+                  static_cast<unsigned long long>(nav.moves()), static_cast<unsigned long long>(playing.paneSteps(i)),
+                  nav.agent().x, nav.agent().y, std::string(phaseName(nav.phase())).c_str());
+    lines[i] += buf + note + "\n";
+  };
+  session::Playback playback(session::RunSpec::fromLesson(lesson), observer);
+  while (playback.stepOnce()) {
   }
-  const NavigationResult r = nav.result();
-  print("  %s: moves %llu, cost %.3f, expanded %llu, searches %llu, steps %llu\n",
-        std::string(phaseName(nav.phase())).c_str(), static_cast<unsigned long long>(r.moves), r.cost,
-        static_cast<unsigned long long>(r.expanded), static_cast<unsigned long long>(r.searches),
-        static_cast<unsigned long long>(steps));
-  if (trail) printText(picture(nav, scripted));
+  for (size_t i = 0; i < n; ++i) {
+    print("pane %zu: %s\n", i + 1, lesson.panes[i].planner.c_str());
+    const session::RunSession* s = playback.session(i);
+    if (!s) {
+      print("  cannot run: %s\n", playback.error(i).c_str());
+      continue;
+    }
+    printText(lines[i]);
+    const Navigator& nav = s->navigator();
+    const NavigationResult r = nav.result();
+    print("  %s: moves %llu, cost %.3f, expanded %llu, searches %llu, steps %llu\n",
+          playback.failed(i) ? ("error: " + playback.error(i)).c_str() : std::string(phaseName(nav.phase())).c_str(),
+          static_cast<unsigned long long>(r.moves), r.cost, static_cast<unsigned long long>(r.expanded),
+          static_cast<unsigned long long>(r.searches), static_cast<unsigned long long>(playback.paneSteps(i)));
+    if (trail) printText(picture(nav, scripted[i]));
+  }
 }
 
 }  // namespace
@@ -89,12 +102,12 @@ int cmdLesson(int argc, char** argv) {
   args.required("check", "FILE", "the .lesson file")
       .flag("run", "also play every pane headlessly: where each event fires (move, step, agent) and the outcome")
       .flag("trail", "with --run: draw each pane's trail on the final world (@ wall, + scripted wall, * trail)");
-  args.note("Events left in the timeline when a pane's run ends (a moment it never reached) are not listed.");
+  args.note("--run plays the lesson as the GUI and `render --lesson` do (session/playback.h): events at one moment in "
+            "file order, every pause passed. Events a pane never reached (its run ended first) are not listed.");
   return runCommand(args, argc, argv, [&] {
     const Lesson lesson = loadLesson(args.str("check"));
     printText(lessonSummary(lesson));
-    if (args.isSet("run"))
-      for (size_t i = 0; i < lesson.panes.size(); ++i) dryRun(lesson, i, args.isSet("trail"));
+    if (args.isSet("run")) playThrough(lesson, args.isSet("trail"));
     return 0;
   });
 }

@@ -17,6 +17,7 @@ extern "C" {
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <iterator>
 #include <vector>
 
 #include "gif_palette.h"
@@ -86,19 +87,26 @@ std::atomic<unsigned> tempCounter{0};
 
 std::optional<Format> formatForPath(const std::string& path) {
   const std::string ext = lowerExtension(path);
-  if (ext == ".mp4") return Format::Mp4;
-  if (ext == ".webm") return Format::WebM;
-  if (ext == ".gif") return Format::Gif;
+  for (const FormatInfo& f : kFormats)
+    if (ext == f.extension) return f.format;
   return std::nullopt;
 }
 
 const char* formatName(Format f) {
-  switch (f) {
-    case Format::Mp4: return "MP4";
-    case Format::WebM: return "WebM";
-    case Format::Gif: return "GIF";
-  }
+  for (const FormatInfo& i : kFormats)
+    if (i.format == f) return i.name;
   return "";
+}
+
+std::string videoExtensions(bool withCodecs) {
+  std::string s;
+  const size_t n = std::size(kFormats);
+  for (size_t i = 0; i < n; ++i) {
+    s += i == 0 ? "" : i + 1 == n ? " or " : ", ";
+    s += kFormats[i].extension;
+    if (withCodecs) s += std::string(" (") + kFormats[i].codec + ")";
+  }
+  return s;
 }
 
 struct VideoWriter::Impl {
@@ -253,7 +261,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, const V
   Impl& m = *impl_;
   av_log_set_level(AV_LOG_ERROR);  // no encoder banners and statistics on stderr
   const std::optional<Format> format = formatForPath(path);
-  if (!format) throw std::invalid_argument(path + ": not a video file name (use " + kVideoExtensions + ")");
+  if (!format) throw std::invalid_argument(path + ": not a video file name (use " + videoExtensions() + ")");
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw std::invalid_argument(path + ": bad frame size " + std::to_string(width) + "x" + std::to_string(height));
   const int maxFps = *format == Format::Gif ? kMaxGifFps : kMaxFps;

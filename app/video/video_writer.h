@@ -29,10 +29,25 @@ namespace replan::video {
 
 enum class Format { Mp4, WebM, Gif };
 
+// The video formats, listed once: the GUI's Record dialog, `render --out`'s
+// help and messages, and formatForPath read this table.
+struct FormatInfo {
+  Format format;
+  const char* extension;  // ".mp4"
+  const char* name;       // "MP4"
+  const char* codec;      // what it holds, for help texts: "H.264"
+};
+inline constexpr FormatInfo kFormats[] = {
+    {Format::Mp4, ".mp4", "MP4", "H.264"},
+    {Format::WebM, ".webm", "WebM", "VP9"},
+    {Format::Gif, ".gif", "GIF", "255 colours"},
+};
+
 // By extension, any case: ".mp4", ".webm", ".gif"; nullopt otherwise.
 std::optional<Format> formatForPath(const std::string& path);
-const char* formatName(Format f);           // "MP4", "WebM", "GIF"
-inline const char* kVideoExtensions = ".mp4, .webm or .gif";
+const char* formatName(Format f);  // "MP4", "WebM", "GIF"
+// ".mp4, .webm or .gif"; with codecs: ".mp4 (H.264), .webm (VP9) or .gif (255 colours)".
+std::string videoExtensions(bool withCodecs = false);
 
 // Opening, encoding or writing failed: what() is "PATH: reason".
 class VideoError : public std::runtime_error {

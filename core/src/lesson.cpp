@@ -13,6 +13,7 @@
 
 #include <toml++/toml.h>
 
+#include "replan/caption_fields.h"
 #include "replan/heuristic.h"
 #include "replan/line_reader.h"
 #include "replan/registry.h"
@@ -94,7 +95,11 @@ class Parser {
 
   SearchOptions searchOptions(const toml::table& t, SearchOptions base) const;
   void readMapKeys(const toml::table& root, Connectivity connectivity, Lesson& lesson) const;
-  Grid inlineMap(const toml::node& n, Connectivity connectivity, const std::string& costsPath) const;
+  // The file line of a multi-line string's first line of text.
+  int firstTextLine(const toml::node& n) const;
+  Grid inlineMap(const toml::node& n, Connectivity connectivity, const TerrainCosts* costs,
+                 const std::string& costsName) const;
+  TerrainCosts inlineCosts(const toml::node& n) const;
   void readEndpoints(const toml::table& root, Lesson& lesson) const;
   void readPanes(const toml::table& root, const SearchOptions& base, Lesson& lesson) const;
   void readEvents(const toml::table& root, Lesson& lesson) const;
@@ -194,10 +199,9 @@ SearchOptions Parser::searchOptions(const toml::table& t, SearchOptions base) co
   return base;
 }
 
-Grid Parser::inlineMap(const toml::node& n, Connectivity connectivity, const std::string& costsPath) const {
-  const std::string text = str(n, "map_ascii");
-  // The rows' lines in the lesson: a ''' or """ followed by the end of its
-  // line starts the string on the next line (TOML drops that newline).
+int Parser::firstTextLine(const toml::node& n) const {
+  // A ''' or """ followed by the end of its line starts the string on the
+  // next line (TOML drops that newline).
   const int keyLine = lineOf(n);
   int firstLine = keyLine;
   if (keyLine >= 1 && static_cast<size_t>(keyLine) <= source_.lines.size()) {
@@ -206,6 +210,23 @@ Grid Parser::inlineMap(const toml::node& n, Connectivity connectivity, const std
     if (raw.compare(col, 3, "'''") == 0 || raw.compare(col, 3, "\"\"\"") == 0)
       if (raw.find_first_not_of(" \t", col + 3) == std::string::npos) ++firstLine;
   }
+  return firstLine;
+}
+
+TerrainCosts Parser::inlineCosts(const toml::node& n) const {
+  std::istringstream in(str(n, "costs_ascii"));
+  try {
+    return readTerrainCosts(in, name_);
+  } catch (const MapError& e) {
+    fail(firstTextLine(n) + std::max(0, e.line() - 1), "costs_ascii: " + e.reason());
+  }
+}
+
+Grid Parser::inlineMap(const toml::node& n, Connectivity connectivity, const TerrainCosts* costs,
+                       const std::string& costsName) const {
+  const std::string text = str(n, "map_ascii");
+  const int keyLine = lineOf(n);
+  const int firstLine = firstTextLine(n);  // of the rows
   std::vector<std::string> rows;
   std::vector<int> rowLines;
   std::istringstream lines(text);
@@ -228,8 +249,8 @@ Grid Parser::inlineMap(const toml::node& n, Connectivity connectivity, const std
   for (const std::string& r : rows) mapText += r + '\n';
   std::istringstream in(mapText);
   try {
-    if (costsPath.empty()) return readMap(in, name_, connectivity);
-    return readMap(in, name_, loadTerrainCosts(costsPath), costsPath, connectivity);
+    if (!costs) return readMap(in, name_, connectivity);
+    return readMap(in, name_, *costs, costsName, connectivity);
   } catch (const MapError& e) {
     if (e.file() != name_) throw MapError(name_, keyLine, e.what());  // the costs file's own error
     const int row = e.line() - 5;
@@ -245,12 +266,26 @@ void Parser::readMapKeys(const toml::table& root, Connectivity connectivity, Les
   const toml::node* ascii = root.get("map_ascii");
   if (file && ascii) fail(*ascii, "give either 'map' (a .map file) or 'map_ascii' (the rows inline), not both");
   if (!file && !ascii) fail(1, "missing the map: 'map = \"FILE.map\"' or 'map_ascii = '''...''''");
+  const toml::node* costsText = root.get("costs_ascii");
   if (const toml::node* costs = root.get("costs")) {
+    if (costsText) fail(*costsText, "give either 'costs' (a costs file) or 'costs_ascii' (its lines inline), not both");
     if (!allowFiles_) fail(*costs, "'costs' files are not read here");
     lesson.costsPath = resolve(str(*costs, "costs"));
   }
+  if (costsText) {
+    if (!ascii) fail(*costsText, "'costs_ascii' goes with 'map_ascii' (a map file takes 'costs = \"FILE\"')");
+    lesson.costs = inlineCosts(*costsText);
+  } else if (!lesson.costsPath.empty()) {
+    try {
+      lesson.costs = loadTerrainCosts(lesson.costsPath);
+    } catch (const MapError& e) {
+      fail(*root.get("costs"), e.what());  // the costs file's own FILE:LINE: reason
+    }
+  }
+  const bool hasCosts = costsText || !lesson.costsPath.empty();
   if (ascii) {
-    lesson.world = inlineMap(*ascii, connectivity, lesson.costsPath);
+    lesson.world = inlineMap(*ascii, connectivity, hasCosts ? &lesson.costs : nullptr,
+                             lesson.costsPath.empty() ? name_ : lesson.costsPath);
     return;
   }
   if (!allowFiles_) fail(*file, "'map' files are not read here");
@@ -382,6 +417,8 @@ LessonEvent Parser::readEvent(const toml::table& t, LessonEvent::Kind kind, cons
     e.changes = readChanges(*d, e, lesson);
   } else if (const toml::node* text = t.get("text")) {
     e.text = oneLine(*text, "text");
+    if (const std::string bad = captionPlaceholderError(e.text, lesson.panes.size()); !bad.empty())
+      fail(*text, "'text': " + bad);
   } else if (kind == LessonEvent::Kind::Caption) {
     fail(t, "[[caption]] needs 'text = \"...\"'");
   }
@@ -415,7 +452,7 @@ void Parser::readEvents(const toml::table& root, Lesson& lesson) const {
 }
 
 Lesson Parser::parse(const toml::table& root) {
-  std::set<std::string> known = {"title", "map", "map_ascii", "costs", "start", "goal", "world", "sensor",
+  std::set<std::string> known = {"title", "map", "map_ascii", "costs", "costs_ascii", "start", "goal", "world", "sensor",
                                  "connectivity", "tie_break", "heuristic", "order", "replan", "max_moves", "speed",
                                  "play_by", "pane", "change", "caption", "pause"};
   onlyKeys(root, known, "");

@@ -10,8 +10,9 @@ namespace replan::session {
 // planner's new events and invalidates the plan and the scene's revision.
 class RunSession::Change {
  public:
-  explicit Change(RunSession& s) : s_(s) {
-    if (s_.depth_++ == 0) s_.events_.clear();
+  static constexpr bool kKeepEvents = true;  // the events join those of the call before
+  explicit Change(RunSession& s, bool keepEvents = false) : s_(s) {
+    if (s_.depth_++ == 0 && !keepEvents) s_.events_.clear();
   }
   ~Change() {
     --s_.depth_;
@@ -26,17 +27,28 @@ class RunSession::Change {
   RunSession& s_;
 };
 
-RunSession::RunSession(const PlannerInfo& info, const Grid& world, Point start, Point goal, SearchOptions search,
-                       NavigatorOptions options, std::vector<WorldChange> changes, RunMode mode)
-    : info_(info), mode_(mode), planner_(info.make()), script_(std::move(changes)), updated_(world.cellCount()) {
-  if (!planner_) throw std::invalid_argument("planner " + info.id + " cannot be created");
-  if (!info.supports(world.connectivity())) throw std::invalid_argument(info.name + " needs 8-connected grids");
+namespace {
+
+const PlannerInfo& plannerOf(const RunSpec& spec, size_t pane) {
+  if (pane >= spec.panes.size()) throw std::invalid_argument("the run has no pane " + std::to_string(pane + 1));
+  const std::string& id = spec.panes[pane].planner;
+  const PlannerInfo* info = findPlanner(id);
+  if (!info) throw std::invalid_argument("unknown planner '" + id + "'");
+  return *info;
+}
+
+}  // namespace
+
+RunSession::RunSession(const RunSpec& spec, size_t pane, RunMode mode)
+    : info_(plannerOf(spec, pane)), mode_(mode), planner_(info_.make()), updated_(spec.world.cellCount()) {
+  if (!planner_) throw std::invalid_argument("planner " + info_.id + " cannot be created");
+  if (!info_.supports(spec.world.connectivity())) throw std::invalid_argument(info_.name + " needs 8-connected grids");
   planner_->setRecordEvents(true);
+  NavigatorOptions options = spec.navigation;
   options.keepPlanWhileReplanning = true;  // drawn dimmed while the planner repairs
   if (mode_ == RunMode::Search) options.knownWorld = true;
-  nav_ = std::make_unique<Navigator>(world, start, goal, *planner_, search, options);
+  nav_ = std::make_unique<Navigator>(spec.world, spec.start, spec.goal, *planner_, spec.panes[pane].search, options);
   Change change(*this);
-  applyDueChanges();
 }
 
 RunSession::~RunSession() = default;
@@ -57,11 +69,12 @@ void RunSession::step(StepSize size) {
       nav_->stepMove();
       afterWork();
       break;
+    case StepSize::Search:
+      unitsUntil(size);
+      break;
     case StepSize::ToEnd:
-      while (!done()) {  // move by move: the script's changes land at their move
-        nav_->stepMove();
-        afterWork();
-      }
+      nav_->run();
+      afterWork();
       break;
   }
 }
@@ -69,9 +82,15 @@ void RunSession::step(StepSize size) {
 // The same stops as Navigator::stepExpansion / stepMove, one unit at a time.
 void RunSession::unitsUntil(StepSize size) {
   const uint64_t expanded = nav_->result().expanded, moves = nav_->moves();
+  bool planning = nav_->phase() == NavPhase::Planning;
   auto stop = [&] {
     if (done()) return true;
     if (size == StepSize::ToEnd) return false;
+    if (size == StepSize::Search) {  // a search ended: planning before this unit, not after it
+      const bool ended = planning && nav_->phase() != NavPhase::Planning;
+      planning = nav_->phase() == NavPhase::Planning;
+      return ended;
+    }
     if (nav_->moves() != moves) return true;
     return size == StepSize::Expansion && nav_->result().expanded != expanded;
   };
@@ -82,29 +101,8 @@ void RunSession::unitsUntil(StepSize size) {
 }
 
 void RunSession::afterWork() {
-  // The step's cells first, then the changes' cells and the events they
-  // cause: the order an edit after the step (the GUI's painting) gives.
-  collectEvents();
-  applyDueChanges();
   collectEvents();
   if (hook_) hook_(*this);
-}
-
-void RunSession::applyDueChanges() {
-  const std::vector<WorldChange>& all = script_.changes();  // sorted by atMove
-  if (nextChange_ >= all.size() || all[nextChange_].atMove > nav_->moves()) return;
-  // The cells as they were, to highlight those the due changes really change.
-  const Grid& world = nav_->trueWorld();
-  std::vector<std::pair<Cell, uint8_t>> before;
-  for (; nextChange_ < all.size() && all[nextChange_].atMove <= nav_->moves(); ++nextChange_)
-    if (world.inBounds(all[nextChange_].cell)) {
-      const Cell c = world.index(all[nextChange_].cell);
-      before.emplace_back(c, world.cost(c));
-    }
-  const AppliedChanges applied = script_.applyDue(*nav_);
-  refused_.insert(refused_.end(), applied.refused.begin(), applied.refused.end());
-  for (const auto& [c, cost] : before)
-    if (world.cost(c) != cost) updated_.add(c);
 }
 
 void RunSession::collectEvents() {
@@ -115,22 +113,31 @@ void RunSession::collectEvents() {
     if (eventChangesCell(events_[i].type)) updated_.add(events_[i].cell);
 }
 
-bool RunSession::setTrueCell(Point p, bool blocked) {
-  Change change(*this);
+bool RunSession::setCost(Point p, const std::optional<uint8_t>& cost, bool blocked) {
   const Grid& world = nav_->trueWorld();
   const uint8_t before = world.inBounds(p) ? world.cost(p) : 0;
-  const bool ok = nav_->setTrueCell(p, blocked);
+  const bool ok = cost ? nav_->setTrueCost(p, *cost) : nav_->setTrueCell(p, blocked);
   if (ok && world.inBounds(p) && world.cost(p) != before) updated_.add(world.index(p));
   return ok;
 }
 
+bool RunSession::setTrueCell(Point p, bool blocked) {
+  Change change(*this);
+  return setCost(p, std::nullopt, blocked);
+}
+
 bool RunSession::setTrueCost(Point p, uint8_t cost) {
   Change change(*this);
-  const Grid& world = nav_->trueWorld();
-  const uint8_t before = world.inBounds(p) ? world.cost(p) : 0;
-  const bool ok = nav_->setTrueCost(p, cost);
-  if (ok && world.inBounds(p) && world.cost(p) != before) updated_.add(world.index(p));
-  return ok;
+  return setCost(p, cost, cost == 0);
+}
+
+std::vector<WorldChange> RunSession::applyChanges(const std::vector<WorldChange>& changes) {
+  Change change(*this, Change::kKeepEvents);
+  std::vector<WorldChange> refused;
+  for (const WorldChange& c : changes)
+    if (!setCost(c.cell, c.cost, c.blocked)) refused.push_back(c);
+  refused_.insert(refused_.end(), refused.begin(), refused.end());
+  return refused;
 }
 
 bool RunSession::moveGoal(Point g) {

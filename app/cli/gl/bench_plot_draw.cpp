@@ -164,7 +164,7 @@ void writeBenchPlot(const std::string& path, PlotSize size, const StudyConfig& c
   dl->AddText(font, fontPx * 0.9f, at, kInk, conditions);
   dl->AddText(font, fontPx * 0.9f, ImVec2(at.x, at.y + fontPx * 1.4f), kInk, "points: mean; whiskers: 95% CI");
   const std::vector<uint8_t>& pixels = ctx.endFrame(IM_COL32(255, 255, 255, 255));
-  const std::vector<uint8_t> png = headless::encodePng(pixels.data(), size.width, size.height, 6);
+  const std::vector<uint8_t> png = frames::encodePng(pixels.data(), size.width, size.height, 6);
   try {
     writeFileAtomically(path, std::string(png.begin(), png.end()));
   } catch (const std::runtime_error& e) {

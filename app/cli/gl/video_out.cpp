@@ -17,7 +17,7 @@ std::optional<video::Format> videoFormatOfOut(const std::string& option, const s
   const std::string ext = fs::path(target).extension().string();
   if (ext.empty() || ext == ".png" || ext == ".PNG") return std::nullopt;
   throw ArgError(option + " " + target + ": unknown output type '" + ext + "'; give a folder for PNG frames or a " +
-                 video::kVideoExtensions + " file");
+                 video::videoExtensions() + " file");
 }
 
 fs::path prepareVideoFile(const std::string& option, const std::string& target) {

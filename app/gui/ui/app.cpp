@@ -73,7 +73,10 @@ Notes App::notes() {
           [this](std::string m) { reportError(std::move(m)); }};
 }
 
-std::string App::windowTitle() const { return "replan - " + doc_.displayName() + (doc_.dirty ? "*" : ""); }
+std::string App::windowTitle() const {
+  if (const session::RunSpec* l = lesson(); l && !l->title.empty()) return "replan - " + l->title;
+  return "replan - " + doc_.displayName() + (doc_.dirty ? "*" : "");
+}
 
 // --- runs -------------------------------------------------------------------
 

@@ -22,7 +22,8 @@
 #include "replan/lesson.h"
 #include "replan/render/draw.h"
 #include "replan/render/fonts.h"
-#include "replan/session/lesson_player.h"
+#include "replan/session/playback.h"
+#include "replan/session/run_spec.h"
 #include "run_controller.h"
 #include "run_scheduler.h"
 #include "settings.h"
@@ -89,7 +90,8 @@ class App {
   void shutdown();
 
   Settings& settings() { return settings_; }
-  // "replan - maze.map*" (* = unsaved changes), for the host's window title.
+  // "replan - maze.map*" (* = unsaved changes), or "replan - TITLE" while a
+  // lesson is open, for the host's window title.
   std::string windowTitle() const;
   const std::string& configDir() const { return configDir_; }
 
@@ -160,6 +162,13 @@ class App {
   // Direct actions, no questions (the prompts end in these).
   bool openFile(const std::string& path);  // false + message on failure; a .lesson opens and plays the lesson
   bool saveFile(const std::string& path);
+  // --- run files (app_run_file.cpp) --------------------------------------------
+  // File > Save run...: the file dialog; the map, start, goal, panes, options
+  // and an open lesson's timeline as a .run file (session::RunSpec's text),
+  // which File > Open (and `replan-cli render --spec`) opens again as it was.
+  void saveRunAs();
+  void requestSaveRun(const std::string& path);  // an existing file: asks before overwriting it
+  bool saveRunFile(const std::string& path);      // false + message on failure
   // The file dialog's answer for what it was opened for (the request* above).
   void fileChosen(FileAction action, const std::string& path);
   void fileDialogCancelled(FileAction action);
@@ -209,17 +218,23 @@ class App {
   const std::string& pendingPath() const { return pendingPath_; }
   bool overwritePromptOpen() const { return !overwriteTarget_.empty(); }
   const std::string& overwriteTarget() const { return overwriteTarget_; }
-  bool overwriteIsRecording() const { return overwriteRecording_; }  // else a map
+  bool overwriteIsRecording() const { return overwriteRecording_; }  // else a map or a run file
+  bool overwriteIsRun() const { return overwriteRun_; }
   void answerOverwrite(bool overwrite);
   // File and system messages of this session, oldest first.
   const std::deque<AppMessage>& messages() const { return messages_; }
   bool fileDialogOpen() const { return panels_.fileDialog.isOpen(); }
   bool helpVisible() const { return panels_.showHelp; }
-  // The lesson being played (app_lesson.cpp): nullptr when none is open, or
-  // before its runs start. Editing the map keeps it (a replay starts on the
-  // edited map); another map, a new grid, other planners or options close it.
-  const Lesson* lesson() const { return scheduler_.lesson(); }
-  const session::LessonPlayer* lessonPlayer() const { return scheduler_.player(); }
+  // The lesson being played (app_lesson.cpp; a .lesson, or a .run with a
+  // timeline): nullptr when none is open. Editing the map keeps it (a replay
+  // starts on the edited map); another map, a new grid, other planners or
+  // options close it.
+  const session::RunSpec* lesson() const { return scheduler_.lesson(); }
+  const session::Playback* lessonPlayback() const { return scheduler_.lessonPlayback(); }
+  // The lesson waits on its title card (opened, or R): Space starts it.
+  bool atTitleCard() const { return scheduler_.atTitleCard(); }
+  // The runs' playback (any run, lesson or not); nullptr while nothing runs.
+  const session::Playback* playback() const { return scheduler_.playback(); }
   // The caption line the last frame drew over the panes.
   const std::string& captionDrawn() const { return lastCaptionDrawn_; }
   // The rows the Help window drew in the last frame (empty when it is closed).
@@ -301,10 +316,16 @@ class App {
   void handleGridMouse(int paneIndex, const render::Rect& area, bool hovered);
 
   // app_lesson.cpp
+  // A .lesson or a .run file: a run with a timeline or a title plays as a
+  // lesson; a plain one sets up the map, the panes and their options.
   bool openLesson(const std::string& path);
   void closeLesson(const std::string& why) { scheduler_.closeLesson(why); }
   // The caption strip at the top of `area`; returns where the panes begin.
   float drawLessonCaption(ImDrawList* dl, const render::Rect& area, const render::DrawStyle& style);
+  // The title card over the panes while the lesson waits on it; `interactive`
+  // adds the window's hint (Space starts it).
+  void drawLessonTitleCard(ImDrawList* dl, const render::Rect& panesArea, const render::DrawStyle& style,
+                           bool interactive);
 
   // app_keys.cpp: the key bindings
   void handleShortcuts();
@@ -343,6 +364,7 @@ class App {
   bool unsavedPromptOpen_ = false;   // the prompt shows (pending_ may also wait for a Save As)
   std::string overwriteTarget_;      // a file (or frames folder) the user is asked about
   bool overwriteRecording_ = false;  // the target is a recording's folder or video, else a map
+  bool overwriteRun_ = false;        // ... a run file
   bool offerAutosave_ = false;
   bool quitRequested_ = false;
   bool persisted_ = false;                // quitting wrote settings and autosave (or discarded it)

@@ -10,6 +10,7 @@
 
 #include "app.h"
 #include "capture.h"
+#include "png.h"
 #include "replan/render/caption.h"
 
 namespace fs = std::filesystem;
@@ -19,7 +20,7 @@ namespace replan::ui {
 void App::writePanesPng(const std::string& path) {
   int w = 0, h = 0;
   const std::vector<uint8_t> rgba = capturePanes(w, h);
-  writePngFile(path, rgba, w, h);
+  frames::writePng(path, rgba.data(), w, h, 6, true);  // through a temporary file: whole or not at all
 }
 
 std::vector<uint8_t> App::capturePanes(int& width, int& height) {
@@ -46,7 +47,7 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
     w = std::max(64, static_cast<int>(area.width() + 2 * pad));
     h = std::max(64, static_cast<int>(area.height() + legendHeight(w) + 3 * pad));
   }
-  const session::LessonPlayer* player = lessonPlayer();
+  const session::Playback* player = lessonPlayback();
   // The caption takes the top of the panes' area, as drawLessonCaption does on screen.
   const float captionH = lesson() ? render::captionHeight(style) + 4.0f : 0.0f;
   const render::Rect panesRect{{pad, pad + captionH}, {pad + area.width(), pad + area.height()}};
@@ -55,10 +56,11 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
   const auto rgba = captureDrawing(w, h, style.theme.background, [&](ImDrawList* dl) {
     dl->AddRectFilled(ImVec2(0, 0), ImVec2(static_cast<float>(w), static_cast<float>(h)), style.theme.background);
     if (lesson())
-      render::drawCaption(dl, {{0, 0}, {static_cast<float>(w), pad + captionH - 4.0f}}, player ? player->caption() : "",
-                          style);
+      render::drawCaption(dl, {{0, 0}, {static_cast<float>(w), pad + captionH - 4.0f}},
+                          player && !atTitleCard() ? player->caption() : "", style);
     for (size_t i = 0; i < rects.size(); ++i)
       render::drawPane(dl, rects[i], sceneFor(static_cast<int>(i)), view_, *captureRenderers_[i], style);
+    drawLessonTitleCard(dl, panesRect, style, false);
     render::drawLegend(dl, ImVec2(pad, area.height() + 2 * pad), static_cast<float>(w) - 2 * pad, style, legendKeys);
   });
   width = w;

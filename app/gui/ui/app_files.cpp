@@ -34,7 +34,7 @@ std::string App::settingsPath() const { return configDir_ + "/settings.ini"; }
 // --- opening and saving --------------------------------------------------------
 
 bool App::openFile(const std::string& path) {
-  if (fs::path(path).extension() == ".lesson") return openLesson(path);
+  if (const fs::path ext = fs::path(path).extension(); ext == ".lesson" || ext == ".run") return openLesson(path);
   try {
     Document d;
     if (fs::path(path).extension() == ".scen") {
@@ -128,6 +128,7 @@ void App::answerOverwrite(bool overwrite) {
   if (overwriteTarget_.empty()) return;
   const std::string target = std::exchange(overwriteTarget_, std::string());
   const bool recording = std::exchange(overwriteRecording_, false);
+  const bool run = std::exchange(overwriteRun_, false);
   if (!overwrite) {
     setMessage(target + " was left as it is");
     dropPending("the map was not saved");
@@ -135,6 +136,8 @@ void App::answerOverwrite(bool overwrite) {
   }
   if (recording) {
     startRecording(target);
+  } else if (run) {
+    saveRunFile(target);
   } else if (saveFile(target)) {
     continuePending();
   } else {
@@ -273,6 +276,7 @@ void App::fileChosen(FileAction action, const std::string& path) {
   switch (action) {
     case FileAction::Open: requestOpen(path); break;
     case FileAction::Save: requestSave(path); break;
+    case FileAction::SaveRun: requestSaveRun(path); break;
     case FileAction::RecordDir: requestRecording(path); break;
     case FileAction::Costs: loadCostsFile(path); break;
     case FileAction::None: break;

@@ -81,8 +81,14 @@ void App::runCommand(Command c) {
     case Command::StepMove: stepOnce(Granularity::Move); break;
     case Command::RunToEnd: runToEnd(); break;
     case Command::Reset: resetRun(); break;
-    case Command::NextPlanner: cyclePlanner(+1); break;
-    case Command::PreviousPlanner: cyclePlanner(-1); break;
+    case Command::NextPlanner:  // in a lesson, which another planner would close, the pauses (a clicker's keys)
+      if (lesson()) scheduler_.nextPause();
+      else cyclePlanner(+1);
+      break;
+    case Command::PreviousPlanner:
+      if (lesson()) scheduler_.previousPause();
+      else cyclePlanner(-1);
+      break;
     case Command::Faster: scaleSpeed(2.0f); break;
     case Command::Slower: scaleSpeed(0.5f); break;
     case Command::ToggleWorld: {
@@ -126,7 +132,7 @@ void App::runCommand(Command c) {
 }
 
 void App::openFileDialogForMap() {
-  panels_.chooseFile(FileAction::Open, FileDialog::Mode::Open, "Open map", doc_.path, ".map", {".lesson"});
+  panels_.chooseFile(FileAction::Open, FileDialog::Mode::Open, "Open map", doc_.path, ".map", {".lesson", ".run"});
 }
 
 void App::zoomCentre(float factor) {

@@ -115,6 +115,7 @@ void App::drawGridWindow(const render::Rect& area) {
       if (auto cell = p.xf.screenToCell(ImGui::GetIO().MousePos)) drawCellTooltip(*this, i, *cell);
   }
 
+  drawLessonTitleCard(dl, panesArea, style, true);
   float y = panesArea.max.y + pad;
   render::drawLegend(dl, ImVec2(area.min.x + pad, y), legendW, style, legendKeys);
   y += legendH + pad;

@@ -1,10 +1,8 @@
 #include "capture.h"
 
-#include "replan/map_io.h"
 #include "replan/render/gl_draw_data.h"
 
 #include <GL/gl.h>
-#include <stb_image_write.h>
 
 #include <cstring>
 #include <stdexcept>
@@ -51,20 +49,6 @@ std::vector<uint8_t> captureDrawing(int width, int height, ImU32 clear, const st
                 stride);
   for (size_t i = 3; i < out.size(); i += 4) out[i] = 255;
   return out;
-}
-
-void writePngFile(const std::string& path, const std::vector<uint8_t>& rgba, int width, int height) {
-  if (width <= 0 || height <= 0 || rgba.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 4)
-    throw std::runtime_error(path + ": no image to write (" + std::to_string(width) + "x" + std::to_string(height) + ")");
-  // stbi_write_png does not check its fwrite/fclose: encode in memory, then a
-  // checked write (temporary file + rename), so a full disk never leaves a torn PNG.
-  std::string png;
-  const auto append = [](void* context, void* data, int size) {
-    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<size_t>(size));
-  };
-  if (!stbi_write_png_to_func(append, &png, width, height, 4, rgba.data(), width * 4) || png.empty())
-    throw std::runtime_error(path + ": cannot encode the PNG");
-  writeFileAtomically(path, png);
 }
 
 }  // namespace replan::ui

@@ -29,6 +29,7 @@ void drawMenuBar(App& app) {
     }
     item("Save", Command::Save);
     item("Save as...", Command::SaveAs);
+    if (ImGui::MenuItem("Save run...")) app.saveRunAs();
     if (ImGui::MenuItem("Terrain costs...", nullptr, ui.showTerrain)) ui.showTerrain = !ui.showTerrain;
     ImGui::Separator();
     if (ImGui::MenuItem(app.recording() ? "Stop recording" : "Record...",

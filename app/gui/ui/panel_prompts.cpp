@@ -53,6 +53,9 @@ void drawOverwritePrompt(App& app, bool escape) {
     } else if (app.overwriteIsRecording()) {
       ImGui::Text("%s already holds %d recorded frames.", target.c_str(), Recorder::framesIn(target));
       ImGui::TextUnformatted("Record over them (from frame_00000.png on)?");
+    } else if (app.overwriteIsRun()) {
+      ImGui::Text("%s already exists.", target.c_str());
+      ImGui::TextUnformatted("Replace it with this run?");
     } else {
       ImGui::Text("%s already exists.", target.c_str());
       ImGui::TextUnformatted("Replace it (and its start/goal sidecar) with this map?");

@@ -1,6 +1,10 @@
 // Small pieces several panels draw the same way.
 #pragma once
 
+#include <string>
+
+#include "video_writer.h"
+
 #include <imgui.h>
 
 #include "replan/render/view.h"
@@ -8,7 +12,8 @@
 namespace replan::ui {
 
 // A folder gets PNG frames; a typed file name ending in .mp4, .webm or .gif gets one video.
-inline constexpr const char* kRecordDialogTitle = "Record frames into a folder, or into a .mp4, .webm or .gif file";
+inline const std::string kRecordDialogTitle =
+    "Record frames into a folder, or into a " + video::videoExtensions() + " file";
 
 // A window fixed at `r` (the side panels); the caller ends it.
 inline void fixedWindow(const char* name, const render::Rect& r) {

@@ -19,7 +19,7 @@ namespace replan::ui {
 class App;
 
 // What the file dialog was opened for: its choice goes to App::fileChosen.
-enum class FileAction : uint8_t { None, Open, Save, RecordDir, Costs };
+enum class FileAction : uint8_t { None, Open, Save, SaveRun, RecordDir, Costs };
 
 struct PanelState {
   FileDialog fileDialog;

@@ -1,9 +1,6 @@
 #include "recorder.h"
 
-#include <cstdio>
 #include <filesystem>
-
-#include "capture.h"
 
 namespace fs = std::filesystem;
 
@@ -12,20 +9,9 @@ namespace replan::ui {
 Recorder::Recorder(Notes notes, Capture capture) : notes_(std::move(notes)), capture_(std::move(capture)) {}
 Recorder::~Recorder() = default;
 
-int Recorder::framesIn(const std::string& dir) {
-  int n = 0;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    n += name.rfind("frame_", 0) == 0 && it->path().extension() == ".png";
-  }
-  return n;
-}
+int Recorder::framesIn(const std::string& dir) { return frames::framesIn(dir); }
 
-bool Recorder::isVideoFile(const std::string& target) {
-  std::error_code ec;
-  return video::formatForPath(target) && !fs::is_directory(target, ec);
-}
+bool Recorder::isVideoFile(const std::string& target) { return frames::isVideoTarget(target); }
 
 bool Recorder::wouldOverwrite(const std::string& target) {
   std::error_code ec;
@@ -34,63 +20,48 @@ bool Recorder::wouldOverwrite(const std::string& target) {
 
 bool Recorder::start(const std::string& dir, int fps) {
   std::error_code ec;
-  if (isVideoFile(dir)) {
+  const bool video = isVideoFile(dir);
+  if (video) {
     const fs::path parent = fs::absolute(dir, ec).parent_path();
     if (!fs::is_directory(parent, ec)) {
       notes_.error("cannot record into " + dir + ": " + parent.string() + " is not a folder");
       return false;
     }
-    target_ = dir;
     folder_ = parent.string();
-    active_ = true;
-    video_ = true;
-    writer_.reset();
-    frames_ = 0;
-    width_ = height_ = 0;
-    fps_ = fps;
-    notes_.status("recording into " + dir + " (one frame per step; written when the recording stops)");
-    captureFrame();
-    return true;
-  }
-  video_ = false;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir)) {
-    notes_.error("cannot record into " + dir + (ec ? ": " + ec.message() : ": not a folder"));
-    return false;
+  } else {
+    fs::create_directories(dir, ec);
+    if (!fs::is_directory(dir)) {
+      notes_.error("cannot record into " + dir + (ec ? ": " + ec.message() : ": not a folder"));
+      return false;
+    }
+    folder_ = dir;
   }
   target_ = dir;
-  folder_ = dir;
+  frames::SinkOptions options;
+  options.fps = fps;
+  options.atomicFiles = true;  // frames of an earlier recording are replaced whole (the user was asked)
+  sink_.emplace(frames::FrameSink::open(dir, options));
   active_ = true;
   frames_ = 0;
   width_ = height_ = 0;
-  notes_.status("recording frames into " + dir + " (one per step)");
+  notes_.status(video ? "recording into " + dir + " (one frame per step; written when the recording stops)"
+                      : "recording frames into " + dir + " (one per step)");
   captureFrame();  // a folder that cannot be written stops the recording here, with the reason
   return true;
 }
 
 void Recorder::captureFrame() {
   if (!active_) return;
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%05d.png", frames_);
   try {
     int w = width_, h = height_;
-    const std::vector<uint8_t> rgba = capture_(w, h);
+    std::vector<uint8_t> rgba = capture_(w, h);
     width_ = w;
     height_ = h;
-    if (video_) {
-      if (!writer_) {  // the first frame's size is the video's
-        video::VideoOptions options;
-        options.fps = fps_;
-        writer_ = std::make_unique<video::VideoWriter>(target_, w, h, options);
-      }
-      writer_->addFrame(rgba.data(), w, h);
-    } else {
-      writePngFile((fs::path(target_) / name).string(), rgba, w, h);
-    }
+    sink_->add(std::move(rgba), w, h);  // the first frame's size is a video's
     ++frames_;
   } catch (const std::exception& e) {
     active_ = false;
-    writer_.reset();  // removes its unfinished file
+    sink_.reset();  // removes a video's unfinished file
     notes_.error("recording stopped after " + std::to_string(frames_) + " frames: " + e.what());
   }
 }
@@ -98,15 +69,13 @@ void Recorder::captureFrame() {
 void Recorder::stop() {
   if (!active_) return;
   active_ = false;
-  if (video_) {
-    try {
-      if (writer_) writer_->finish();
-      writer_.reset();
-    } catch (const std::exception& e) {
-      writer_.reset();
-      notes_.error("recording failed: " + std::string(e.what()) + " (" + target_ + " not written)");
-      return;
-    }
+  try {
+    sink_->finish();
+    sink_.reset();
+  } catch (const std::exception& e) {
+    sink_.reset();
+    notes_.error("recording failed: " + std::string(e.what()) + " (" + target_ + " not written)");
+    return;
   }
   notes_.inform("recorded " + std::to_string(frames_) + " frames into " + target_);
 }

@@ -1,16 +1,18 @@
-// Recording a run: one frame per step, into a folder of frame_NNNNN.png files
-// or into a .mp4, .webm or .gif file (written when the recording stops).
-// The frames come from a capture function (the App draws the panes).
+// Recording a run: one frame per step into a frames::FrameSink (a folder of
+// frame_NNNNN.png files, or a video file written when the recording stops:
+// the formats video::kFormats lists), as `replan-cli render` exports. The
+// frames come from a capture function (the App draws the panes).
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "notes.h"
-#include "video_writer.h"
+#include "frame_sink.h"
 
 namespace replan::ui {
 
@@ -52,9 +54,7 @@ class Recorder {
   std::string folder_;
   int frames_ = 0;
   int width_ = 0, height_ = 0;  // the first frame's size (0 before it)
-  int fps_ = 0;
-  bool video_ = false;                         // into a .mp4, .webm or .gif file
-  std::unique_ptr<video::VideoWriter> writer_;  // made at the first frame (its size)
+  std::optional<frames::FrameSink> sink_;
 };
 
 }  // namespace replan::ui

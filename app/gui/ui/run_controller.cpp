@@ -39,6 +39,17 @@ NavigatorOptions RunConfig::navigatorOptions() const {
   return o;
 }
 
+RunConfig RunConfig::of(const session::PaneSpec& pane, const NavigatorOptions& navigation) {
+  RunConfig c;
+  c.plannerId = pane.planner;
+  c.heuristic = pane.search.heuristic;
+  c.tieBreak = pane.search.tieBreak;
+  c.sensorRadius = navigation.sensorRadius;
+  c.knownWorld = navigation.knownWorld;
+  for (const auto& [id, value] : pane.params()) c.setParam(id, value);
+  return c;
+}
+
 RunController::RunController(RunConfig config) : config_(std::move(config)) {}
 
 void RunController::setConfig(const RunConfig& c) {
@@ -52,73 +63,70 @@ std::string RunController::displayName() const {
   return i ? i->name : config_.plannerId;
 }
 
-bool RunController::start(const Grid& world, Point start, Point goal) {
-  return this->start(world, start, goal, config_.searchOptions(), config_.navigatorOptions(), {});
+std::string RunController::startError(const Grid& world) const {
+  const PlannerInfo* described = info();
+  if (!described) return "unknown planner '" + config_.plannerId + "'";
+  if (!described->supports(world.connectivity())) return "needs 8-connected grids (set Moves to 8)";
+  return "";
 }
 
-bool RunController::start(const Grid& world, Point start, Point goal, const SearchOptions& search,
-                          const NavigatorOptions& navigation, std::vector<WorldChange> changes) {
+void RunController::attach(session::Playback* playback, size_t index) {
   stop();
-  try {
-    const PlannerInfo* described = info();
-    if (!described) throw std::invalid_argument("unknown planner '" + config_.plannerId + "'");
-    if (!described->supports(world.connectivity()))
-      throw std::invalid_argument("needs 8-connected grids (set Moves to 8)");
-    session_ = std::make_unique<session::RunSession>(*described, world, start, goal, search, navigation,
-                                                    std::move(changes));
-  } catch (const std::exception& e) {
-    session_.reset();
-    error_ = e.what();
-    failed_ = true;
-    note("cannot start " + displayName() + ": " + error_);
-    return false;
+  playback_ = playback;
+  index_ = index;
+  error_ = startError(playback->spec().world);
+  if (!error_.empty() || playback->failed(index)) {
+    note("cannot start " + displayName() + ": " + error());
+    return;
   }
+  const NavigatorOptions& navigation = playback->spec().navigation;
   note(displayName() + (navigation.knownWorld ? " starts (known world)" : " starts (unknown world, sensor radius " +
                                                                                std::to_string(navigation.sensorRadius) + ")"));
-  afterStep(0, NavPhase::Planning);
-  return true;
+  stepped(0, NavPhase::Planning);
 }
 
-template <class F>
-bool RunController::guarded(F&& action) {
-  try {
-    return action();
-  } catch (const std::exception& e) {  // a planner bug must not take the editor down: show it, end the run
-    failed_ = true;
-    error_ = e.what();
-    note("error: " + error_);
+bool RunController::start(const Grid& world, Point start, Point goal) {
+  stop();
+  session::Playback::Observer observer;
+  observer.stepped = [this](size_t, uint64_t moves, NavPhase phase) { stepped(moves, phase); };
+  observer.failed = [this](size_t) { noteFailure(); };
+  auto own = std::make_unique<session::Playback>(
+      session::RunSpec::plain(world, start, goal, {config_.paneSpec()}, config_.navigatorOptions()), observer);
+  attach(own.get(), 0);
+  own_ = std::move(own);
+  if (failed()) {  // nothing to show: the editor's map, and the error
+    const std::string why = error();
+    playback_ = nullptr;
+    own_.reset();
+    error_ = why;
     return false;
   }
+  return true;
 }
 
 void RunController::stop() {
   revision_ = session::nextSceneRevision();
-  session_.reset();
-  failed_ = false;
+  playback_ = nullptr;
+  own_.reset();
   error_.clear();
   log_.clear();
   perSearch_.clear();
   hasLastStep_ = false;
-  steps_ = 0;
 }
 
 std::string RunController::statusText() const {
-  if (failed_) return "error";
-  if (!session_) return "ready";
-  return session_->statusText();
+  if (failed()) return "error";
+  if (!session()) return "ready";
+  return session()->statusText();
 }
 
 void RunController::step(Granularity g) {
-  if (done()) return;
-  const uint64_t moves = session_->navigator().moves();
-  const NavPhase phase = session_->navigator().phase();
-  guarded([&] {
-    session_->step(g == Granularity::Expansion ? session::StepSize::Expansion : session::StepSize::Move);
-    return true;
-  });
-  ++steps_;
-  afterStep(moves, phase);
+  if (!own_ || done()) return;
+  own_->clearUpdated();
+  own_->advance(g == Granularity::Expansion ? session::PlayUnit::Expansion : session::PlayUnit::Move);
 }
+
+void RunController::noteFailure() { note("error: " + error()); }
 
 void RunController::countSearches(const std::vector<Event>& events) {
   for (const Event& e : events) {
@@ -127,10 +135,11 @@ void RunController::countSearches(const std::vector<Event>& events) {
   }
 }
 
-void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
-  if (!session_) return;
-  const Navigator& nav = session_->navigator();
-  const std::vector<Event>& events = session_->lastEvents();
+void RunController::stepped(uint64_t movesBefore, NavPhase phaseBefore) {
+  const session::RunSession* run = session();
+  if (!run) return;
+  const Navigator& nav = run->navigator();
+  const std::vector<Event>& events = run->lastEvents();
   countSearches(events);
   if (!events.empty()) {
     // The line to highlight: the step's last event other than the Generated
@@ -164,7 +173,7 @@ void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
                     static_cast<unsigned long long>(r.expanded), static_cast<unsigned long long>(r.searches));
     else if (nav.phase() == NavPhase::Unreachable)
       std::snprintf(buf, sizeof buf, "the goal is unreachable: %llu moves made", static_cast<unsigned long long>(r.moves));
-    else if (session_->planner().status() == Status::WorkBound)
+    else if (run->planner().status() == Status::WorkBound)
       std::snprintf(buf, sizeof buf, "gave up: the search hit its work bound (max expansions %llu) after %llu moves",
                     static_cast<unsigned long long>(config_.searchOptions().maxExpansions),
                     static_cast<unsigned long long>(r.moves));
@@ -176,17 +185,17 @@ void RunController::afterStep(uint64_t movesBefore, NavPhase phaseBefore) {
 
 const std::vector<Cell>& RunController::plan() const {
   static const std::vector<Cell> none;
-  return session_ ? session_->plan() : none;
+  return session() ? session()->plan() : none;
 }
 
 const std::vector<Cell>& RunController::updated() const {
   static const std::vector<Cell> none;
-  return session_ ? session_->updated() : none;
+  return session() ? session()->updated() : none;
 }
 
 std::string RunController::cellText(Cell c) const {
-  if (!session_ || c == kNoCell) return "-";
-  const Point p = session_->navigator().trueWorld().point(c);
+  if (!session() || c == kNoCell) return "-";
+  const Point p = session()->navigator().trueWorld().point(c);
   return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")";
 }
 
@@ -259,7 +268,7 @@ void RunController::narrateEvents(const std::vector<Event>& events) {
         break;
       case EventType::WorkBoundReached:
         flush();
-        note("gave up: the work bound of " + std::to_string(session_->planner().stats().expanded) +
+        note("gave up: the work bound of " + std::to_string(session()->planner().stats().expanded) +
              " expansions is spent");
         break;
     }
@@ -272,45 +281,47 @@ void RunController::note(std::string line) {
   while (log_.size() > kMaxLogLines) log_.pop_front();
 }
 
+bool RunController::edit(const session::RunEdit& e) { return playback_ && playback_->edit(index_, e); }
+
 bool RunController::moveGoal(Point g) {
-  if (!session_ || failed_) return false;
-  const Navigator& nav = session_->navigator();
+  if (!session() || failed()) return false;
+  const Navigator& nav = session()->navigator();
   const NavPhase phase = nav.phase();
-  const bool ok = guarded([&] { return session_->moveGoal(g); });
+  const bool ok = edit({session::RunEdit::Kind::MoveGoal, g});
   if (ok)
     note("goal moved to " + cellText(nav.trueWorld().index(g)) + ": " + displayName() +
          " searches anew from the agent at " + cellText(nav.trueWorld().index(nav.agent())) +
          ", keeping what it has sensed");
-  afterStep(nav.moves(), phase);
+  stepped(nav.moves(), phase);
   return ok;
 }
 
 bool RunController::relocateAgent(Point s) {
-  if (!session_ || failed_) return false;
-  const Navigator& nav = session_->navigator();
+  if (!session() || failed()) return false;
+  const Navigator& nav = session()->navigator();
   const NavPhase phase = nav.phase();
-  const bool ok = guarded([&] { return session_->relocateAgent(s); });
+  const bool ok = edit({session::RunEdit::Kind::RelocateAgent, s});
   if (ok) {
     const PlannerInfo* info = findPlanner(config_.plannerId);
     const std::string how = info ? info->replanText() : "searches again from there";
     note("agent put on " + cellText(nav.trueWorld().index(s)) + " (a new trajectory): " + displayName() + " " + how);
   }
-  afterStep(nav.moves(), phase);  // moves restarted at 0: narrated as no move
+  stepped(nav.moves(), phase);  // moves restarted at 0: narrated as no move
   return ok;
 }
 
 void RunController::setTrueCell(Point p, bool blocked) {
-  if (!session_) return;
-  guarded([&] { return session_->setTrueCell(p, blocked); });
+  if (!session() || failed()) return;
+  edit({session::RunEdit::Kind::Block, p, blocked});
   markWorldChanged();
-  countSearches(session_->lastEvents());
+  countSearches(session()->lastEvents());
 }
 
 void RunController::setTrueCost(Point p, uint8_t cost) {
-  if (!session_) return;
-  guarded([&] { return session_->setTrueCost(p, cost); });
+  if (!session() || failed()) return;
+  edit({session::RunEdit::Kind::Cost, p, false, cost});
   markWorldChanged();
-  countSearches(session_->lastEvents());
+  countSearches(session()->lastEvents());
 }
 
 }  // namespace replan::ui

@@ -1,8 +1,10 @@
-// One planner run in the GUI: the options the panels set (RunConfig), the
-// run itself (a session::RunSession, the same the exporter uses: stepping,
-// edits, counters, highlighted cells, the pane's scene), and what only the
-// panels show: a narration of the events, the last step's kind (pseudo-code
-// line), the expansions of every search, and a planner error ending the run.
+// One pane of the GUI: the options the panels set (RunConfig), the pane's
+// run (pane `i` of a session::Playback, the driver the exporter uses:
+// stepping, the timeline, edits, counters, highlighted cells, the scene), and
+// what only the panels show: a narration of the events, the last step's kind
+// (pseudo-code line), the expansions of every search, and a planner error
+// ending the run. The scheduler attaches every pane to its playback; a
+// controller on its own (start/step) plays a one-pane playback of its own.
 #pragma once
 
 #include <deque>
@@ -16,7 +18,7 @@
 #include "replan/navigator.h"
 #include "replan/planner.h"
 #include "replan/registry.h"
-#include "replan/session/run_session.h"
+#include "replan/session/playback.h"
 
 namespace replan::ui {
 
@@ -32,6 +34,9 @@ struct RunConfig {
   void setParam(const std::string& id, double value);
   SearchOptions searchOptions() const;
   NavigatorOptions navigatorOptions() const;
+  // The pane of a run spec these options make, and back.
+  session::PaneSpec paneSpec() const { return {plannerId, searchOptions()}; }
+  static RunConfig of(const session::PaneSpec& pane, const NavigatorOptions& navigation);
   friend bool operator==(const RunConfig&, const RunConfig&) = default;
 };
 
@@ -48,30 +53,32 @@ class RunController {
   const PlannerInfo* info() const { return findPlanner(config_.plannerId); }
   std::string displayName() const;
 
-  // Creates the planner and the navigator; false (and error()) if the planner
-  // or the navigator refuses (unknown id, start/goal blocked, ...).
+  // Why these options cannot run on `world` ("unknown planner 'x'", "needs
+  // 8-connected grids ..."), or "".
+  std::string startError(const Grid& world) const;
+  // Shows pane `index` of `playback` (the scheduler's, which outlives the
+  // attachment); a pane that cannot run is failed() with error().
+  void attach(session::Playback* playback, size_t index);
+  // On its own: a one-pane playback of these options on `world` (the
+  // scheduler's runs go through attach). False and error() if it cannot start.
   bool start(const Grid& world, Point start, Point goal);
-  // The same with options and scripted changes given (a lesson's pane: its
-  // options are more than RunConfig holds); config() only names the planner.
-  bool start(const Grid& world, Point start, Point goal, const SearchOptions& search,
-             const NavigatorOptions& navigation, std::vector<WorldChange> changes);
   void stop();  // back to no run: the editor shows the plain map
-  bool active() const { return session_ != nullptr; }
-  bool done() const { return !session_ || failed_ || session_->done(); }
-  bool failed() const { return failed_; }
-  const std::string& error() const { return error_; }
+  bool active() const { return session() != nullptr; }
+  bool done() const { return !session() || failed() || session()->done(); }
+  bool failed() const { return !error_.empty() || (playback_ && playback_->failed(index_)); }
+  const std::string& error() const { return error_.empty() && playback_ ? playback_->error(index_) : error_; }
   std::string statusText() const;
 
+  // On its own: one step of its playback (by expansion or agent move).
   void step(Granularity g);
-  // Clears the "updated" highlight (cells touched by the steps since); the app
-  // calls it before every step, so a fast run highlights only its last step.
-  void beginTick() {
-    if (session_) session_->clearUpdated();
-  }
+  // The playback made a step of this pane (Playback::Observer::stepped), or
+  // its planner failed: the narration, the search counts, the step's line.
+  void stepped(uint64_t movesBefore, NavPhase phaseBefore);
+  void noteFailure();
   void setNarrate(bool on) { narrate_ = on; }
 
   // True if blocking p would hit the agent's cell or the goal (refused by the navigator).
-  bool wouldRefuse(Point p) const { return session_ && session_->wouldRefuse(p); }
+  bool wouldRefuse(Point p) const { return session() && session()->wouldRefuse(p); }
   // Changes the run's true world (known world: the planner is told at once).
   void setTrueCell(Point p, bool blocked);
   // The same for a terrain cost (0 = blocked): Navigator::setTrueCost.
@@ -85,13 +92,11 @@ class RunController {
   bool relocateAgent(Point s);
   void markWorldChanged() { lastStep_ = StepKind::WorldChanged; hasLastStep_ = true; }
 
-  // The run; nullptr before start() and after stop() or a failed start.
-  const session::RunSession* session() const { return session_.get(); }
-  // For the lesson player, which applies a lesson's changes through the session.
-  session::RunSession* lessonSession() { return session_.get(); }
-  const Navigator* navigator() const { return session_ ? &session_->navigator() : nullptr; }
-  const Planner* planner() const { return session_ ? &session_->planner() : nullptr; }
-  NavigationResult result() const { return session_ ? session_->navigator().result() : NavigationResult{}; }
+  // The run; nullptr before start() / attach(), after stop() and when it could not start.
+  const session::RunSession* session() const { return playback_ ? playback_->session(index_) : nullptr; }
+  const Navigator* navigator() const { return session() ? &session()->navigator() : nullptr; }
+  const Planner* planner() const { return session() ? &session()->planner() : nullptr; }
+  NavigationResult result() const { return session() ? session()->navigator().result() : NavigationResult{}; }
   const std::vector<Cell>& updated() const;
   const std::vector<Cell>& plan() const;  // the navigator's remaining plan, cached until the next step
   const std::deque<std::string>& log() const { return log_; }
@@ -99,30 +104,29 @@ class RunController {
   bool hasLastStep() const { return hasLastStep_; }
   StepKind lastStep() const { return lastStep_; }
   const std::vector<float>& expansionsPerSearch() const { return perSearch_; }
-  uint64_t stepsTaken() const { return steps_; }
+  // Expansion steps this pane's run made (Playback::paneSteps).
+  uint64_t stepsTaken() const { return playback_ ? playback_->paneSteps(index_) : 0; }
   // Changes whenever what the pane draws from this run may have changed
   // (session::GridScene::revision).
-  uint64_t revision() const { return session_ ? session_->revision() : revision_; }
+  uint64_t revision() const { return session() ? session()->revision() : revision_; }
 
  private:
-  void afterStep(uint64_t movesBefore, NavPhase phaseBefore);
   void countSearches(const std::vector<Event>& events);
-  // Runs a session call; an exception ends the run with its message.
-  template <class F>
-  bool guarded(F&& action);
+  // Applies an edit through the playback (logged at its step); false if the run refused it.
+  bool edit(const session::RunEdit& e);
   void narrateEvents(const std::vector<Event>& events);
   std::string cellText(Cell c) const;
 
   RunConfig config_;
-  std::unique_ptr<session::RunSession> session_;
-  bool failed_ = false;
-  std::string error_;
+  session::Playback* playback_ = nullptr;    // the scheduler's, or own_
+  size_t index_ = 0;                         // this pane in it
+  std::unique_ptr<session::Playback> own_;  // start() on its own
+  std::string error_;                       // why it could not start
   bool narrate_ = true;
   std::deque<std::string> log_;
   std::vector<float> perSearch_;
   StepKind lastStep_ = StepKind::SearchStarted;
   bool hasLastStep_ = false;
-  uint64_t steps_ = 0;
   uint64_t revision_ = 0;  // while there is no session
 };
 

@@ -13,19 +13,8 @@ namespace {
 // Narrate step by step only while a frame takes a few steps; beyond that the
 // log would scroll faster than anyone can read.
 constexpr int kNarrateMaxSteps = 20;
-
-// What the panels show for a lesson pane (the run itself gets the lesson's options).
-RunConfig configOf(const Lesson& lesson, const LessonPane& pane) {
-  RunConfig c;
-  c.plannerId = pane.planner;
-  c.heuristic = pane.search.heuristic;
-  c.tieBreak = pane.search.tieBreak;
-  c.sensorRadius = lesson.navigation.sensorRadius;
-  c.knownWorld = lesson.navigation.knownWorld;
-  if (const PlannerInfo* info = findPlanner(pane.planner))
-    for (const ParamSpec& spec : info->params) c.setParam(spec.id, spec.get(pane.search));
-  return c;
-}
+// Run to the end: steps between two looks at the frame budget.
+constexpr uint64_t kStepsPerBudgetCheck = 64;
 
 }  // namespace
 
@@ -89,9 +78,25 @@ void RunScheduler::applyConfig(const std::function<void(RunConfig&)>& change) {
     r->setConfig(c);
   }
   if (wasActive && !anyActive()) {
-    pause();
+    reset();
     notes_.status("options changed: the run was reset");
   }
+}
+
+session::RunSpec RunScheduler::spec() const {
+  session::RunSpec s;
+  if (lesson_) {
+    s = *lesson_;  // the lesson's world as the map now is (edits since it was opened stay)
+  } else {
+    for (const auto& r : runs_) s.panes.push_back(r->config().paneSpec());
+    s.navigation = runs_[0]->config().navigatorOptions();
+    s.file = doc_.path;
+  }
+  s.world = doc_.grid;
+  s.letters = doc_.costs;
+  s.start = doc_.start;
+  s.goal = doc_.goal;
+  return s;
 }
 
 // --- running -------------------------------------------------------------------
@@ -104,27 +109,59 @@ bool RunScheduler::allDone() const {
   return std::all_of(runs_.begin(), runs_.end(), [](const auto& r) { return r->done(); });
 }
 
+session::Playback::Observer RunScheduler::observer() {
+  session::Playback::Observer o;
+  o.stepped = [this](size_t i, uint64_t moves, NavPhase phase) {
+    if (i < runs_.size()) runs_[i]->stepped(moves, phase);
+  };
+  o.failed = [this](size_t i) {
+    if (i < runs_.size()) runs_[i]->noteFailure();
+  };
+  return o;
+}
+
 void RunScheduler::startRuns() {
-  if (lesson_) {
-    startLessonRuns();
-  } else {
-    for (auto& r : runs_)
-      if (!r->start(doc_.grid, doc_.start, doc_.goal))
-        notes_.status("cannot start " + r->displayName() + ": " + r->error());
+  for (auto& r : runs_) r->stop();
+  playback_ = std::make_unique<session::Playback>(spec(), observer());
+  for (size_t i = 0; i < runs_.size(); ++i) {
+    runs_[i]->attach(playback_.get(), i);
+    if (runs_[i]->failed()) notes_.status("cannot start " + runs_[i]->displayName() + ": " + runs_[i]->error());
   }
+  refusalsNoted_.assign(runs_.size(), 0);
   pacer_.dropOwed();
+  noteLessonPause();  // a pause at moment 0
   if (hooks_.started) hooks_.started();
+}
+
+session::PlayUnit RunScheduler::unitOf(Granularity g) const {
+  if (g == Granularity::Move) return session::PlayUnit::Move;
+  return lesson_ && playback_ ? playback_->lessonUnit() : session::PlayUnit::Expansion;
+}
+
+void RunScheduler::leaveTitleCard() {
+  if (!atTitleCard()) return;
+  titleCard_ = false;
+  notes_.status("");
 }
 
 void RunScheduler::play() {
   runToEnd_ = false;
-  if (player_ && player_->paused()) {  // Space at a lesson's pause: go on from there
-    resumeLesson();
-    playing_ = !allDone() && !player_->paused();
-    return;
+  if (lesson_ && playback_) {
+    if (playback_->finished()) {  // the end stays on screen: R replays
+      notes_.status("the lesson has ended: R replays it");
+      return;
+    }
+    // Space on the title card or at a pause: the first step now, then on at the lesson's speed.
+    if (atTitleCard() || playback_->paused()) {
+      leaveTitleCard();
+      stepPlayback(playback_->lessonUnit());
+      stepped();
+      playing_ = !playback_->paused() && !playback_->finished();
+      return;
+    }
   }
   if (!anyActive() || allDone()) startRuns();
-  playing_ = !allDone() && !(player_ && player_->paused());
+  playing_ = !allDone() && !(playback_ && playback_->paused());
 }
 
 void RunScheduler::pause() {
@@ -141,63 +178,64 @@ void RunScheduler::stepOnce(Granularity g) {
   pause();
   if (!anyActive()) {
     startRuns();
-    if (g == Granularity::Expansion) return;  // starting shows the first search's initial state
+    if (g == Granularity::Expansion && !lesson_) return;  // starting shows the first search's initial state
   }
-  if (player_) {  // a lesson steps through its player: its changes, captions and pauses
-    const uint64_t before = player_->totalMoves();
-    do stepLesson();
-    while (g == Granularity::Move && !player_->paused() && !player_->finished() && player_->totalMoves() == before);
-    stepped();
-    return;
-  }
-  for (auto& r : runs_) r->beginTick();
-  for (auto& r : runs_) {
-    r->setNarrate(true);
-    r->step(g);
-  }
+  leaveTitleCard();
+  if (playback_) stepPlayback(unitOf(g));
   stepped();
 }
 
+void RunScheduler::stepPlayback(session::PlayUnit unit) {
+  // Highlight what this step changed: one expansion step, or every expansion of a move.
+  playback_->clearUpdated();
+  playback_->advance(unit);
+  noteLessonPause();
+}
+
 void RunScheduler::runToEnd() {
-  if (!anyActive() || allDone()) startRuns();
-  runToEnd_ = !allDone();
+  if (!anyActive() || (allDone() && !(playback_ && playback_->paused()))) startRuns();
+  leaveTitleCard();
+  runToEnd_ = playback_ && !playback_->finished();
   playing_ = false;
 }
 
 void RunScheduler::reset() {
   pause();
-  player_.reset();
+  playback_.reset();
   for (auto& r : runs_) r->stop();
+  if (lesson_) {  // back to the lesson's start, on its title card
+    startRuns();
+    titleCard_ = true;
+  }
 }
 
 void RunScheduler::tick(float dt, float stepsPerSecond) {
-  if (!playing()) return;
+  if (!playing() || !playback_) return;
   const int steps = runToEnd_ ? 1 << 30 : pacer_.stepsOwed(static_cast<double>(stepsPerSecond), dt);
-  if (steps > 0) advance(steps, steps <= kNarrateMaxSteps);
-  if (allDone()) pause();
+  if (steps > 0) advance(steps, !runToEnd_ && steps <= kNarrateMaxSteps);
+  if (!playback_ || playback_->finished() || playback_->paused() || allDone()) pause();
 }
 
 void RunScheduler::advance(int steps, bool narrate) {
   const auto t0 = std::chrono::steady_clock::now();
   const double budget = pacer_.budgetMillis();
-  const Granularity g = runToEnd_ ? Granularity::Move : granularity_;
+  auto overBudget = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() > budget;
+  };
   for (auto& r : runs_) r->setNarrate(narrate);
-  for (int i = 0; i < steps; ++i) {
-    if (player_) {  // one lesson step (by the lesson's play_by); a pause stops the playback
-      advanceLesson();
+  if (runToEnd_) {  // as far as the frame budget allows, to the end or a lesson's next pause
+    do {
+      playback_->clearUpdated();
+      playback_->advance(session::PlayUnit::ToEnd, kStepsPerBudgetCheck);
       noteLessonPause();
-      if (player_->paused() || player_->finished()) break;
-      continue;
-    }
-    for (auto& r : runs_) {
-      r->beginTick();  // highlight what the last step changed, not the whole frame's work
-      r->step(g);
-    }
-    if (allDone()) break;
-    if ((i & 7) == 7 &&
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() > budget) {
-      pacer_.dropOwed();  // drop what did not fit; the slider asks for more than the machine gives
-      break;
+    } while (!playback_->finished() && !playback_->paused() && !overBudget());
+  } else {
+    for (int i = 0; i < steps && !playback_->finished() && !playback_->paused(); ++i) {
+      stepPlayback(unitOf(lesson_ ? Granularity::Expansion : granularity_));
+      if ((i & 7) == 7 && overBudget()) {
+        pacer_.dropOwed();  // drop what did not fit; the slider asks for more than the machine gives
+        break;
+      }
     }
   }
   pacer_.stepped(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
@@ -211,13 +249,12 @@ bool RunScheduler::endpointsMoved(bool startMoved, bool goalMoved) {
     bool ok = true;
     if (goalMoved) ok = r->moveGoal(doc_.goal) && ok;
     if (startMoved) ok = r->relocateAgent(doc_.start) && ok;
-    if (!ok) {
-      r->start(doc_.grid, doc_.start, doc_.goal);  // what the run cannot follow starts over
-      anyRefused = true;
-    }
+    anyRefused = anyRefused || !ok;
   }
-  if (anyRefused) noteAll("a run could not follow the moved start/goal and starts over");
-  return anyRefused;
+  if (!anyRefused) return false;
+  startRuns();  // what a run cannot follow starts over, and the panes step together
+  noteAll("a run could not follow the moved start/goal: the runs start over");
+  return true;
 }
 
 void RunScheduler::noteAll(const std::string& line) {
@@ -227,99 +264,94 @@ void RunScheduler::noteAll(const std::string& line) {
 
 // --- lessons -------------------------------------------------------------------
 
-void RunScheduler::openLesson(std::unique_ptr<Lesson> lesson) {
-  reset();
+void RunScheduler::openLesson(session::RunSpec lesson) {
+  pause();
+  playback_.reset();
   lesson_.reset();
   runs_.clear();
-  for (const LessonPane& p : lesson->panes) runs_.push_back(std::make_unique<RunController>(configOf(*lesson, p)));
-  lessonSpeed_ = static_cast<float>(lesson->speed);
+  for (const session::PaneSpec& p : lesson.panes)
+    runs_.push_back(std::make_unique<RunController>(RunConfig::of(p, lesson.navigation)));
+  lessonSpeed_ = static_cast<float>(lesson.speed);
   granularity_ = Granularity::Expansion;
-  lesson_ = std::move(lesson);
-  play();
+  lesson_ = std::make_unique<session::RunSpec>(std::move(lesson));
+  reset();  // its runs at their start, on the title card
+  notes_.status("Space starts the lesson");
 }
 
 void RunScheduler::closeLesson(const std::string& why) {
   if (!lesson_) return;
-  player_.reset();
   lesson_.reset();
   lessonSpeed_.reset();
+  titleCard_ = false;
   if (!why.empty()) notes_.status("lesson closed: " + why);
 }
 
-void RunScheduler::startLessonRuns() {
-  player_.reset();
-  // The lesson's world as the map now is (edits since it was opened stay).
-  Lesson played = *lesson_;
-  played.world = doc_.grid;
-  played.start = doc_.start;
-  played.goal = doc_.goal;
-  std::vector<session::RunSession*> sessions;
-  for (size_t i = 0; i < runs_.size() && i < played.panes.size(); ++i) {
-    RunController& r = *runs_[i];
-    const LessonPane& p = played.panes[i];
-    if (!r.start(played.world, played.start, played.goal, p.search, played.navigation, played.changesByMove())) {
-      notes_.error("cannot start " + r.displayName() + ": " + r.error());
-      return;
-    }
-    sessions.push_back(r.lessonSession());
+bool RunScheduler::previousPause() {
+  if (!lesson_ || !playback_) return false;
+  pause();
+  const std::vector<uint64_t>& at = playback_->pauseSteps();
+  const uint64_t now = playback_->step();
+  auto it = std::lower_bound(at.begin(), at.end(), now);  // the pauses before this moment
+  if (it == at.begin()) {
+    reset();
+    notes_.status("the lesson's start: Space starts it");
+    return true;
   }
-  session::LessonPlayer::Driver driver;
-  driver.step = [this](size_t i) { runs_[i]->step(Granularity::Expansion); };
-  driver.done = [this](size_t i) { return runs_[i]->done(); };
-  player_ = std::make_unique<session::LessonPlayer>(std::move(played), std::move(sessions), std::move(driver));
-  refusalsNoted_.assign(runs_.size(), {});
+  const uint64_t target = *std::prev(it);
+  const std::vector<session::StampedEdit> edits = playback_->edits();
+  for (auto& r : runs_) r->setNarrate(false);
+  playback_ = session::Playback::replay(spec(), edits, target, observer());
+  for (size_t i = 0; i < runs_.size(); ++i) runs_[i]->attach(playback_.get(), i);
+  refusalsNoted_.assign(runs_.size(), 0);
+  for (auto& r : runs_) r->setNarrate(true);
+  titleCard_ = false;
   noteLessonPause();
+  stepped();
+  return true;
 }
 
-void RunScheduler::stepLesson() {
-  if (!player_) return;
-  if (player_->paused()) resumeLesson();
-  advanceLesson();
+bool RunScheduler::nextPause() {
+  if (!lesson_ || !playback_) return false;
+  pause();
+  leaveTitleCard();
+  if (playback_->finished()) {
+    notes_.status("no later pause: the lesson has ended (R replays it)");
+    return false;
+  }
+  for (auto& r : runs_) r->setNarrate(false);
+  playback_->clearUpdated();
+  playback_->advance(session::PlayUnit::ToEnd);
+  for (auto& r : runs_) r->setNarrate(true);
   noteLessonPause();
-}
-
-void RunScheduler::advanceLesson() {
-  // Highlight what this lesson step changed: one expansion step, or with
-  // play_by = "move" every expansion of the move.
-  for (auto& r : runs_) r->beginTick();
-  player_->advance();
-}
-
-void RunScheduler::resumeLesson() {
-  if (!player_ || !player_->paused()) return;
-  player_->resume();
-  notes_.status("");
-  noteLessonPause();  // the next pause may be at the same moment
+  if (!playback_->paused()) notes_.status("no later pause: the lesson has ended (R replays it)");
+  stepped();
+  return true;
 }
 
 void RunScheduler::noteRefusals() {
-  if (!player_ || !lesson_) return;
+  if (!playback_) return;
   refusalsNoted_.resize(runs_.size());
-  const std::string file = fs::path(lesson_->file).filename().string();
-  for (size_t i = 0; i < runs_.size() && i < player_->paneCount(); ++i) {
-    const session::RunSession* session = runs_[i]->session();
+  const std::string file = fs::path(playback_->spec().file).filename().string();
+  for (size_t i = 0; i < runs_.size() && i < playback_->paneCount(); ++i) {
+    const session::RunSession* session = playback_->session(i);
     if (!session) continue;
-    auto report = [&](const std::vector<WorldChange>& refused, size_t& noted) {
-      for (; noted < refused.size(); ++noted) {
-        const WorldChange& c = refused[noted];
-        const std::string line = runs_[i]->displayName() + ": the change at " + file + ":" + std::to_string(c.line) +
-                                 " was refused: (" + std::to_string(c.cell.x) + "," + std::to_string(c.cell.y) +
-                                 ") is the agent's cell or the goal";
-        runs_[i]->note(line);
-        notes_.inform(line);
-      }
-    };
-    report(session->refused(), refusalsNoted_[i].atMove);
-    report(player_->refusedAtStep(i), refusalsNoted_[i].atStep);
+    for (size_t& noted = refusalsNoted_[i]; noted < session->refused().size(); ++noted) {
+      const WorldChange& c = session->refused()[noted];
+      const std::string line = runs_[i]->displayName() + ": the change at " + file + ":" + std::to_string(c.line) +
+                               " was refused: (" + std::to_string(c.cell.x) + "," + std::to_string(c.cell.y) +
+                               ") is the agent's cell or the goal";
+      runs_[i]->note(line);
+      notes_.inform(line);
+    }
   }
 }
 
 void RunScheduler::noteLessonPause() {
   noteRefusals();
-  if (!player_ || !player_->paused()) return;
+  if (!playback_ || !playback_->paused()) return;
   pause();
-  notes_.status("paused at " + fs::path(lesson_->file).filename().string() + ":" +
-                std::to_string(player_->pauseLine()) + ": Space continues");
+  notes_.status("paused at " + fs::path(playback_->spec().file).filename().string() + ":" +
+                std::to_string(playback_->pauseLine()) + ": Space continues, PageUp / PageDown: previous / next pause");
 }
 
 }  // namespace replan::ui

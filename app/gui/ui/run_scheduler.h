@@ -1,8 +1,12 @@
-// The panes' runs and how they advance together: play, pause, run to the
-// end, single steps by expansion or agent move, compare mode's lockstep (every
-// pane steps once per step), the frame budget (StepPacer), and a lesson's
-// playback through session::LessonPlayer (its changes, captions and pauses).
-// It runs on the document the App edits and never draws.
+// The panes' runs and how they advance together: one session::Playback (the
+// driver `replan-cli render` and `lesson --run` use) over the document and
+// the panes' options, played, paused, run to the end or stepped by
+// expansion or agent move at the pace of the frame budget (StepPacer). A
+// lesson (or a saved run with a timeline) plays through the same playback:
+// it opens paused on its title card, Space starts it, its pauses stop the
+// playback, PageUp / PageDown jump to the previous / next pause, and at its
+// end Space does nothing (R replays from the title card). It runs on the
+// document the App edits and never draws.
 #pragma once
 
 #include <functional>
@@ -13,8 +17,8 @@
 
 #include "document.h"
 #include "notes.h"
-#include "replan/lesson.h"
-#include "replan/session/lesson_player.h"
+#include "replan/session/playback.h"
+#include "replan/session/run_spec.h"
 #include "run_controller.h"
 #include "step_pacer.h"
 
@@ -44,14 +48,17 @@ class RunScheduler {
   // Changes every pane's options; a real change closes a lesson, and the
   // runs it stops are paused.
   void applyConfig(const std::function<void(RunConfig&)>& change);
+  // The run the document and the panes' options make now: a lesson's own
+  // (its timeline on the document's map) while one is open.
+  session::RunSpec spec() const;
 
   // --- running -------------------------------------------------------------------
-  void play();    // from the start when nothing runs or all are done
+  void play();    // from the start when nothing runs or all are done (a lesson: Space)
   void pause();
   void togglePlay();
   void stepOnce(Granularity g);
-  void runToEnd();  // as fast as the frame budget allows, by agent moves
-  void reset();     // back to the plain map (a lesson stays open, from its start)
+  void runToEnd();  // as fast as the frame budget allows (a lesson: to its next pause)
+  void reset();     // back to the plain map (a lesson: back to its title card)
   bool playing() const { return playing_ || runToEnd_; }
   bool runningToEnd() const { return runToEnd_; }
   bool anyActive() const;
@@ -59,8 +66,8 @@ class RunScheduler {
   // One frame's worth of steps at `stepsPerSecond` after `dt` seconds (a
   // lesson's steps are its own: expansion steps, or moves with play_by = "move").
   void tick(float dt, float stepsPerSecond);
-  // The document's start and/or goal moved mid-run: the runs follow, and one
-  // that cannot starts over. True if one started over.
+  // The document's start and/or goal moved mid-run: the runs follow; if one
+  // cannot, they all start over. True if they started over.
   bool endpointsMoved(bool startMoved, bool goalMoved);
   // A line in the log of every active run.
   void noteAll(const std::string& line);
@@ -76,27 +83,40 @@ class RunScheduler {
   const StepPacer& pacer() const { return pacer_; }
   StepPacer& pacer() { return pacer_; }
 
+  // The runs' playback; nullptr while nothing runs.
+  const session::Playback* playback() const { return playback_.get(); }
+
   // --- lessons -------------------------------------------------------------------
-  // Takes an opened lesson: its panes, options and speed, and plays it on the
-  // document (which the caller has set to the lesson's map).
-  void openLesson(std::unique_ptr<Lesson> lesson);
+  // Takes an opened lesson (or a saved run with a timeline): its panes,
+  // options and speed, on the document (which the caller has set to its
+  // map); it opens paused on its title card.
+  void openLesson(session::RunSpec lesson);
   // Ends the lesson (another map, planner or options); `why` goes to the status line.
   void closeLesson(const std::string& why);
-  const Lesson* lesson() const { return lesson_.get(); }
-  // nullptr while no lesson runs (also before its runs start).
-  const session::LessonPlayer* player() const { return player_.get(); }
+  const session::RunSpec* lesson() const { return lesson_.get(); }
+  // The lesson's playback; nullptr while no lesson is open.
+  const session::Playback* lessonPlayback() const { return lesson_ ? playback_.get() : nullptr; }
+  // The lesson waits on its title card (opened or reset; Space starts it).
+  bool atTitleCard() const { return lesson_ && titleCard_; }
+  // PageUp / PageDown: the lesson's previous pause (replayed from its start
+  // to that moment) or its next one (played to it). False (a status note) if
+  // there is none.
+  bool previousPause();
+  bool nextPause();
 
  private:
   void startRuns();
-  void startLessonRuns();
   void advance(int steps, bool narrate);
-  void stepLesson();     // one lesson step (a pause is left first)
-  void advanceLesson();  // LessonPlayer::advance: one expansion step, or one move (play_by)
-  void resumeLesson();
-  void noteLessonPause();  // a pause reached: playback stops, the status line says so
-  // Scripted changes a pane's navigator refused since the last call (the
-  // agent's cell or the goal): a line in that pane's log and in Messages.
+  // One lesson step (or one move with g = Move); a pause is left first.
+  void stepPlayback(session::PlayUnit unit);
+  session::PlayUnit unitOf(Granularity g) const;
+  void leaveTitleCard();
+  // The playback stopped at a pause: playback stops, the status line says so.
+  void noteLessonPause();
+  // Changes a pane's navigator refused since the last call (the agent's cell
+  // or the goal): a line in that pane's log and in Messages.
   void noteRefusals();
+  session::Playback::Observer observer();
   void stepped() {
     if (hooks_.stepped) hooks_.stepped();
   }
@@ -105,17 +125,15 @@ class RunScheduler {
   Notes notes_;
   Hooks hooks_;
   std::vector<std::unique_ptr<RunController>> runs_;
+  std::unique_ptr<session::Playback> playback_;
   bool playing_ = false;
   bool runToEnd_ = false;
   Granularity granularity_ = Granularity::Expansion;
   std::optional<float> lessonSpeed_;
   StepPacer pacer_;
-  std::unique_ptr<Lesson> lesson_;
-  std::unique_ptr<session::LessonPlayer> player_;  // over the panes' sessions, while they run the lesson
-  struct Reported {
-    size_t atMove = 0, atStep = 0;
-  };
-  std::vector<Reported> refusalsNoted_;  // per pane: the refused scripted changes reported so far
+  std::unique_ptr<session::RunSpec> lesson_;
+  bool titleCard_ = false;
+  std::vector<size_t> refusalsNoted_;  // per pane: the refused changes reported so far
 };
 
 }  // namespace replan::ui

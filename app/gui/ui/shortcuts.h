@@ -68,14 +68,17 @@ struct KeyBinding {
 };
 
 inline constexpr KeyBinding kKeyBindings[] = {
-    {Command::PlayPause, {{key::Space}}, "Play / pause", kOnRelease},
+    {Command::PlayPause, {{key::Space}}, "Play / pause (a lesson: starts it from its title card; at its end R replays it)",
+     kOnRelease},
     {Command::StepExpansion, {{'N'}, {key::Right}}, "Step one expansion", kRepeat},
     {Command::StepMove, {{'M'}}, "Step one agent move", kRepeat},
     {Command::RunToEnd, {{key::End}}, "Run to the end"},
-    {Command::Reset, {{'R'}}, "Reset the run"},
-    {Command::NextPlanner, {{key::PageDown}}, "Next planner in the selected pane (skips those this grid cannot run)",
+    {Command::Reset, {{'R'}}, "Reset the run (a lesson: back to its title card)"},
+    {Command::NextPlanner, {{key::PageDown}},
+     "A lesson: its next pause. Otherwise the next planner in the selected pane (skips those this grid cannot run)",
      kRepeat},
-    {Command::PreviousPlanner, {{key::PageUp}}, "Previous planner in the selected pane", kRepeat},
+    {Command::PreviousPlanner, {{key::PageUp}},
+     "A lesson: its previous pause (or its title card). Otherwise the previous planner in the selected pane", kRepeat},
     {Command::Faster, {{key::Period}}, "Faster: double the speed", kRepeat},
     {Command::Slower, {{key::Comma}}, "Slower: halve the speed", kRepeat},
     {Command::ToggleWorld, {{'K'}}, "Known / unknown world"},

@@ -7,6 +7,10 @@
 //   ...@....
 //   '''
 //   costs = "terrain.costs"      # optional: the map's letters take these costs
+//   costs_ascii = '''            # or the costs file's lines inline (with map_ascii)
+//   . 1
+//   S 3
+//   '''
 //   start = [0, 1]               # x = column, y = row, origin top-left
 //   goal = [7, 1]
 //   world = "unknown"            # "known": the agent knows the whole map
@@ -30,7 +34,7 @@
 //
 //   [[caption]]                  # one line over the panes, until the next caption
 //   at_step = 0
-//   text = "Every pane starts searching."
+//   text = "Every pane starts searching."   # may hold live values: {pane1.expanded} (caption_fields.h)
 //
 //   [[pause]]                    # playback stops until Space
 //   at_move = 2
@@ -61,6 +65,7 @@
 #include "replan/map_io.h"
 #include "replan/navigator.h"
 #include "replan/planner.h"
+#include "replan/terrain_costs.h"
 #include "replan/world_changes.h"
 
 namespace replan {
@@ -100,6 +105,7 @@ struct Lesson {
   Point start, goal;
   std::string mapPath;    // the resolved map file; "" for map_ascii
   std::string costsPath;  // the resolved costs file; "" if none
+  TerrainCosts costs;     // the letters the map was read with (costs or costs_ascii); empty if none
   std::vector<LessonPane> panes;  // 1..kMaxLessonPanes
   NavigatorOptions navigation;
   double speed = 20.0;  // lesson steps per second

@@ -1,14 +1,15 @@
-// One planner run as a pane shows it, without GL: a planner from the registry
-// driven by a Navigator over its own copy of the world (known or unknown
-// world, sensor radius), with scripted world changes, edits during the run
-// (painting, moving the goal or the agent), its counters, and the GridScene
-// of its current state. The GUI (ui::RunController) and the exporter
-// (`replan-cli render`, headless::NavPane) both run through it, so the same
-// run shows the same counters and the same cells in both.
+// One planner run as a pane shows it, without GL: pane `i` of a RunSpec, a
+// planner from the registry driven by a Navigator over its own copy of the
+// world (known or unknown world, sensor radius), with edits during the run
+// (painting, moving the goal or the agent, a timeline's changes), its
+// counters, and the GridScene of its current state. The GUI
+// (ui::RunController), the exporter (`replan-cli render`) and `lesson --run`
+// all run it through session::Playback, which applies the spec's timeline,
+// so the same run shows the same counters and the same cells everywhere.
 //
 // Highlighted ("changed") cells: those whose drawing an event changed
-// (eventChangesCell) and the cells of the true world that a scripted change
-// or an edit changed, each once, since the last clearUpdated().
+// (eventChangesCell) and the cells of the true world that a change or an
+// edit changed, each once, since the last clearUpdated().
 #pragma once
 
 #include <functional>
@@ -19,6 +20,7 @@
 #include "replan/navigator.h"
 #include "replan/registry.h"
 #include "replan/session/changed_cells.h"
+#include "replan/session/run_spec.h"
 #include "replan/session/scene.h"
 #include "replan/world_changes.h"
 
@@ -36,6 +38,7 @@ enum class RunMode : uint8_t {
 enum class StepSize : uint8_t {
   Expansion,  // until the planner expands once more or the agent moves once (Navigator::stepExpansion)
   Move,       // until the agent has moved once more (Navigator::stepMove)
+  Search,     // until a search ends (the one under way, or the next one)
   ToEnd,      // until the run ends
 };
 
@@ -50,22 +53,20 @@ struct RunCounters {
 class RunSession {
  public:
   // Called after every unit of work (one expansion while the planner searches,
-  // one move while the agent walks), after that unit's scripted changes. It
-  // may change the world (setTrueCell, setTrueCost): a lesson's "at expansion
-  // 40 block (3,4)". While a hook is set every step size runs unit by unit.
+  // one move while the agent walks). It may change the world (setTrueCell,
+  // setTrueCost). While a hook is set every step size runs unit by unit.
   using WorkHook = std::function<void(RunSession&)>;
 
-  // Creates the planner (recording events) and the Navigator, and applies the
-  // changes due before the first move. Throws std::invalid_argument if the
-  // planner does not support the grid's connectivity or start/goal are bad.
-  RunSession(const PlannerInfo& info, const Grid& world, Point start, Point goal, SearchOptions search = {},
-             NavigatorOptions options = {}, std::vector<WorldChange> changes = {},
-             RunMode mode = RunMode::Navigate);
+  // Pane `pane` of `spec`: its planner (recording events) and options, the
+  // spec's world, start, goal and navigation; the timeline is the Playback's.
+  // Throws std::invalid_argument if the planner is unknown, does not support
+  // the grid's connectivity, or start/goal are bad.
+  RunSession(const RunSpec& spec, size_t pane, RunMode mode = RunMode::Navigate);
   RunSession(const RunSession&) = delete;
   RunSession& operator=(const RunSession&) = delete;
   ~RunSession();
 
-  // No-op when done. Scripted changes apply as soon as their move is made.
+  // No-op when done.
   void step(StepSize size = StepSize::Expansion);
   bool done() const { return nav_->done() || (mode_ == RunMode::Search && nav_->phase() != NavPhase::Planning); }
   RunMode mode() const { return mode_; }
@@ -80,6 +81,11 @@ class RunSession {
   bool wouldRefuse(Point p) const { return p == nav_->agent() || p == nav_->goal(); }
   bool moveGoal(Point g);       // Navigator::setGoal
   bool relocateAgent(Point s);  // Navigator::relocateAgent
+  // A timeline's changes, in order, as one edit: what they change is
+  // highlighted, the refused ones (blocking the agent's cell or the goal) are
+  // added to refused() and returned. The events they cause join those of the
+  // step before (lastEvents), as when a change lands inside a step.
+  std::vector<WorldChange> applyChanges(const std::vector<WorldChange>& changes);
 
   // --- what happened -----------------------------------------------------------
   RunCounters counters() const;
@@ -88,7 +94,7 @@ class RunSession {
   const std::vector<Event>& lastEvents() const { return events_; }
   const std::vector<Cell>& updated() const { return updated_.cells(); }
   void clearUpdated();
-  // Scripted changes refused so far (blocking the agent's cell or the goal).
+  // Changes refused so far (blocking the agent's cell or the goal).
   const std::vector<WorldChange>& refused() const { return refused_; }
   // "planning", "moving", "repairing", ... then the planner's live text.
   std::string statusText() const;
@@ -108,16 +114,14 @@ class RunSession {
   class Change;  // one call that changes the run: collects its events and highlights
   void unitsUntil(StepSize size);
   void afterWork();
-  void applyDueChanges();
   void collectEvents();
   void touch();
+  bool setCost(Point p, const std::optional<uint8_t>& cost, bool blocked);
 
   const PlannerInfo& info_;
   RunMode mode_;
   std::unique_ptr<Planner> planner_;
   std::unique_ptr<Navigator> nav_;
-  WorldChangeScript script_;
-  size_t nextChange_ = 0;  // script_.changes()[nextChange_..] not yet due
   std::vector<WorldChange> refused_;
   WorkHook hook_;
   int depth_ = 0;  // nested Change scopes (an edit from the work hook)

@@ -1,5 +1,6 @@
-// PNG encoding (zlib, fast settings) and an asynchronous writer so frame
-// export overlaps drawing with compression.
+// PNG files, the one encoder of the project (zlib, fast settings): frames of
+// exports and recordings, screenshots, plots; an asynchronous writer so an
+// export overlaps drawing with compression; a decoder for tests. GL-free.
 #pragma once
 
 #include <condition_variable>
@@ -12,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-namespace replan::headless {
+namespace replan::frames {
 
 // RGBA8 pixels, top row first -> PNG file bytes (RGB when every alpha is 255).
 // level: zlib level 0..9.
@@ -30,15 +31,17 @@ class PngFileError : public std::runtime_error {
 };
 
 // Writes the file, checking every write and the close; on failure removes
-// what it wrote and throws PngFileError.
-void writePng(const std::string& path, const uint8_t* rgba, int width, int height, int level = 1);
+// what it wrote and throws PngFileError. `atomic`: through a temporary file
+// and a rename (writeFileAtomically), for a file that may replace another.
+void writePng(const std::string& path, const uint8_t* rgba, int width, int height, int level = 1, bool atomic = false);
 // Reads a PNG as RGBA8 (for tests); throws std::runtime_error on failure.
 std::vector<uint8_t> readPng(const std::string& path, int& width, int& height);
 
 // Encodes and writes on worker threads; at most `maxQueued` frames wait.
 class PngWriter {
  public:
-  explicit PngWriter(int threads = 1, int level = 1, size_t maxQueued = 8);
+  // `atomic`: every file through a temporary file and a rename (writePng).
+  explicit PngWriter(int threads = 1, int level = 1, size_t maxQueued = 8, bool atomic = false);
   ~PngWriter();  // finishes the queue
   PngWriter(const PngWriter&) = delete;
   PngWriter& operator=(const PngWriter&) = delete;
@@ -66,6 +69,7 @@ class PngWriter {
 
   int level_;
   size_t maxQueued_;
+  bool atomic_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Job> queue_;
@@ -77,4 +81,13 @@ class PngWriter {
   std::vector<std::thread> workers_;
 };
 
+}  // namespace replan::frames
+
+// The names the exporter and the tests used while this lived in app/headless.
+namespace replan::headless {
+using frames::encodePng;
+using frames::PngFileError;
+using frames::PngWriter;
+using frames::readPng;
+using frames::writePng;
 }  // namespace replan::headless

@@ -3,6 +3,8 @@
 // several times faster than stb_image_write's encoder at similar sizes.
 #include "png.h"
 
+#include "replan/map_io.h"
+
 #include <zlib.h>
 
 #include <cerrno>
@@ -12,7 +14,7 @@
 
 #include <stb_image.h>  // decoder only, from libstb (also linked by imgui)
 
-namespace replan::headless {
+namespace replan::frames {
 namespace {
 
 void put32(std::vector<uint8_t>& out, uint32_t v) {
@@ -116,8 +118,17 @@ std::vector<uint8_t> encodePng(const uint8_t* rgba, int width, int height, int l
   return out;
 }
 
-void writePng(const std::string& path, const uint8_t* rgba, int width, int height, int level) {
+void writePng(const std::string& path, const uint8_t* rgba, int width, int height, int level, bool atomic) {
   const std::vector<uint8_t> png = encodePng(rgba, width, height, level);
+  if (atomic) {
+    try {
+      writeFileAtomically(path, std::string(png.begin(), png.end()));
+    } catch (const std::runtime_error& e) {  // "PATH: reason"
+      const std::string what = e.what();
+      throw PngFileError(path, what.rfind(path + ": ", 0) == 0 ? what.substr(path.size() + 2) : what);
+    }
+    return;
+  }
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) throw PngFileError(path, std::strerror(errno));
   errno = 0;
@@ -146,7 +157,8 @@ std::vector<uint8_t> readPng(const std::string& path, int& width, int& height) {
   return out;
 }
 
-PngWriter::PngWriter(int threads, int level, size_t maxQueued) : level_(level), maxQueued_(maxQueued ? maxQueued : 1) {
+PngWriter::PngWriter(int threads, int level, size_t maxQueued, bool atomic)
+    : level_(level), maxQueued_(maxQueued ? maxQueued : 1), atomic_(atomic) {
   for (int i = 0; i < (threads < 1 ? 1 : threads); ++i) workers_.emplace_back([this] { work(); });
 }
 
@@ -199,7 +211,7 @@ void PngWriter::work() {
     lock.unlock();
     std::exception_ptr err;
     try {
-      writePng(job.path, job.rgba.data(), job.width, job.height, level_);
+      writePng(job.path, job.rgba.data(), job.width, job.height, level_, atomic_);
     } catch (...) {
       err = std::current_exception();
     }
@@ -216,4 +228,4 @@ void PngWriter::work() {
   }
 }
 
-}  // namespace replan::headless
+}  // namespace replan::frames
