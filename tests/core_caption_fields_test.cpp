@@ -68,7 +68,7 @@ TEST_CASE("a lesson with an unknown placeholder is refused at the text's line") 
   }
 }
 
-TEST_CASE("costs_ascii gives the inline map's letters their costs; its errors have the lesson's line") {
+TEST_CASE("costs_ascii gives the inline map's letters their costs, its errors have the lesson's line") {
   const std::string head = "costs_ascii = '''\n. 1\nS 4\n@ 0\n'''\nmap_ascii = '''\n.S@\n'''\n";  // lines 1-8
   const std::string rest = "start = [0, 0]\ngoal = [1, 0]\n[[pane]]\nplanner = \"astar\"\n";
   const Lesson l = read(head + rest);

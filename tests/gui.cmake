@@ -11,7 +11,9 @@ if(TARGET replan_ui AND TARGET replan_headless)
     replan_use_test_pch(${name})
     target_compile_definitions(${name} PRIVATE
       REPLAN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+      REPLAN_CLI="$<TARGET_FILE:replan-cli>"
       REPLAN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/gui_output")
+    add_dependencies(${name} replan-cli)  # gui_render_parity_test compares with `lesson --run`
     if(name STREQUAL "gui_record_video_test")  # decodes the recording with libavformat/libavcodec
       target_link_libraries(${name} PRIVATE PkgConfig::LIBAV)
     endif()

@@ -1,6 +1,7 @@
 // The GUI's RunScheduler on its own (no window, no ImGui frame): panes step
-// in lockstep, run-to-end finishes every pane, a lesson stops at its pauses,
-// and a moved goal is followed by the running panes.
+// in lockstep, run-to-end finishes every pane, a lesson waits on its title
+// card and stops at its pauses, and a moved goal is followed by the running
+// panes.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "replan/lesson.h"
+#include "replan/session/run_spec.h"
 #include "run_scheduler.h"
 
 using replan::Point;
@@ -120,27 +122,33 @@ TEST_CASE("scheduler: a lesson plays to its pause, keeps its own speed, and clos
   Document doc;
   Heard heard;
   RunScheduler s = makeScheduler(doc, heard);
-  auto lesson = std::make_unique<replan::Lesson>(replan::loadLesson(REPLAN_ASSETS_DIR "/lessons/02-replan-vs-repair.lesson"));
-  doc.grid = lesson->world;
-  doc.start = lesson->start;
-  doc.goal = lesson->goal;
-  const size_t panes = lesson->panes.size();
-  const double speed = lesson->speed;
+  auto lesson = replan::session::loadRunSpec(REPLAN_ASSETS_DIR "/lessons/02-replan-vs-repair.lesson");
+  doc.grid = lesson.world;
+  doc.start = lesson.start;
+  doc.goal = lesson.goal;
+  const size_t panes = lesson.panes.size();
+  const double speed = lesson.speed;
   s.openLesson(std::move(lesson));
   REQUIRE(s.lesson() != nullptr);
   CHECK(s.paneCount() == static_cast<int>(panes));
   REQUIRE(s.lessonSpeed());
   CHECK(*s.lessonSpeed() == Approx(speed));
+  CHECK(s.atTitleCard());  // opened paused on the title card
+  CHECK_FALSE(s.playing());
+  REQUIRE(s.lessonPlayback() != nullptr);
+  s.tick(1.0f, 600.0f);
+  CHECK(s.lessonPlayback()->step() == 0);
+  s.play();  // Space: the lesson starts
+  CHECK_FALSE(s.atTitleCard());
   CHECK(s.playing());
   for (int frame = 0; frame < 2000 && s.playing(); ++frame) s.tick(1.0f / 60, 600.0f);
-  REQUIRE(s.player() != nullptr);
-  CHECK(s.player()->paused());
+  CHECK(s.lessonPlayback()->paused());
   CHECK_FALSE(s.playing());
   REQUIRE_FALSE(heard.status.empty());
   CHECK(heard.status.back().rfind("paused at 02-replan-vs-repair.lesson:", 0) == 0);
 
   s.play();  // Space: on from the pause
-  CHECK(!s.player()->paused());
+  CHECK(!s.lessonPlayback()->paused());
 
   s.applyConfig([](replan::ui::RunConfig& c) { c.sensorRadius = 3; });
   CHECK(s.lesson() == nullptr);
@@ -168,10 +176,10 @@ TEST_CASE("scheduler: a lesson's refused changes are told in the pane's log and 
     Document doc;
     Heard heard;
     RunScheduler s = makeScheduler(doc, heard);
-    auto lesson = std::make_unique<replan::Lesson>(replan::loadLesson(path));
-    doc.grid = lesson->world;
-    doc.start = lesson->start;
-    doc.goal = lesson->goal;
+    auto lesson = replan::session::loadRunSpec(path);
+    doc.grid = lesson.world;
+    doc.start = lesson.start;
+    doc.goal = lesson.goal;
     s.openLesson(std::move(lesson));
     s.runToEnd();
     for (int frame = 0; frame < 100 && s.playing(); ++frame) s.tick(1.0f / 60, 1.0f);
@@ -187,28 +195,27 @@ TEST_CASE("scheduler: a lesson played by move steps and plays one agent move at 
   Document doc;
   Heard heard;
   RunScheduler s = makeScheduler(doc, heard);
-  auto lesson = std::make_unique<replan::Lesson>(replan::loadLesson(REPLAN_ASSETS_DIR "/lessons/04-learning-lookahead.lesson"));
-  REQUIRE(lesson->playBy == replan::LessonMoment::Move);
-  doc.grid = lesson->world;
-  doc.start = lesson->start;
-  doc.goal = lesson->goal;
+  auto lesson = replan::session::loadRunSpec(REPLAN_ASSETS_DIR "/lessons/04-learning-lookahead.lesson");
+  REQUIRE(lesson.playBy == replan::LessonMoment::Move);
+  doc.grid = lesson.world;
+  doc.start = lesson.start;
+  doc.goal = lesson.goal;
   CHECK(std::string(s.stepUnit()) == "steps");
   s.openLesson(std::move(lesson));
-  s.pause();
-  REQUIRE(s.player() != nullptr);
+  REQUIRE(s.lessonPlayback() != nullptr);
   CHECK(std::string(s.stepUnit()) == "moves");  // the speed slider's unit
   // Step (by expansion, the GUI's default) is one lesson step: a move, made of several expansion steps.
   for (int k = 0; k < 3; ++k) {
-    const uint64_t moves = s.player()->totalMoves(), steps = s.player()->playerSteps();
+    const uint64_t moves = s.lessonPlayback()->totalMoves(), steps = s.lessonPlayback()->step();
     s.stepOnce(Granularity::Expansion);
-    CHECK(s.player()->totalMoves() > moves);
-    CHECK(s.player()->playerSteps() > steps);
+    CHECK(s.lessonPlayback()->totalMoves() > moves);
+    CHECK(s.lessonPlayback()->step() > steps);
   }
   // Playing: speed lesson steps a second, each at least one move.
-  const uint64_t moves = s.player()->totalMoves(), steps = s.player()->playerSteps();
+  const uint64_t moves = s.lessonPlayback()->totalMoves(), steps = s.lessonPlayback()->step();
   s.play();
   for (int frame = 0; frame < 30; ++frame) s.tick(1.0f / 60, 4.0f);  // half a second at 4 moves/s: 2 lesson steps
-  CHECK(s.player()->totalMoves() >= moves + 2);
-  CHECK(s.player()->playerSteps() >= steps + 4);  // lookahead 1: an expansion, then a move
+  CHECK(s.lessonPlayback()->totalMoves() >= moves + 2);
+  CHECK(s.lessonPlayback()->step() >= steps + 4);  // lookahead 1: an expansion, then a move
   CHECK(heard.errors.empty());
 }

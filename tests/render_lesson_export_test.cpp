@@ -1,6 +1,8 @@
-// replan-cli render --lesson: the frames of a shipped lesson (one per lesson
-// step: an expansion step, or a move with play_by = "move"; pauses held for --pause-frames, the caption strip over the panes),
-// and a bad lesson is exit 2 with FILE:LINE.
+// replan-cli render --lesson: the frames of a shipped lesson (its title card,
+// then one per lesson step: an expansion step, or a move with play_by =
+// "move"; the title card and pauses held for --pause-frames or
+// --pause-seconds, the caption strip over the panes), and a bad lesson is
+// exit 2 with FILE:LINE.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -14,7 +16,7 @@
 
 #include "png.h"
 #include "replan/lesson.h"
-#include "replan/session/lesson_player.h"
+#include "replan/session/playback.h"
 #include "run_cli.h"
 #include "video_probe.h"
 
@@ -30,22 +32,22 @@ size_t frameCount(const fs::path& dir) {
   return n;
 }
 
-// The frames the export's rule gives (every lesson step, advance(), a frame,
-// a pause P frames, the final state once more unless the last step drew it).
+// The frames the export's rule gives (the title card P frames, the initial
+// state, a frame every lesson step, a pause P frames, the final state once
+// more unless the last step drew it).
 uint64_t expectedFrames(const replan::Lesson& lesson, uint64_t pauseFrames, int* pauses) {
-  replan::session::LessonPlayer player(lesson);
-  uint64_t frames = 1;
+  replan::session::Playback player(replan::session::RunSpec::fromLesson(lesson));
+  uint64_t frames = pauseFrames + 1;
   bool lastDrawn = true;
   auto hold = [&] {
     if (!player.paused()) return;
     frames += pauseFrames - 1;
     ++*pauses;
-    player.resume();
   };
   hold();
   while (!player.finished()) {
-    player.advance();
-    lastDrawn = !player.finished() || player.paused();
+    player.advance(player.lessonUnit());  // leaves a pause first
+    lastDrawn = !player.finished();
     frames += lastDrawn;
     hold();
   }
@@ -91,18 +93,18 @@ TEST_CASE("render --lesson of a lesson played by move exports one frame per move
   int pauses = 0;
   const uint64_t expected = expectedFrames(lesson, 2, &pauses);
   REQUIRE(pauses == 2);
-  // By the player: one frame first, one per advance() (each a move, a pause
-  // or the end), and a pause's frame held once more (--pause-frames 2).
-  replan::session::LessonPlayer player(lesson);
+  // By the player: the title card twice, one frame first, one per lesson
+  // step (each a move, a pause or the end), and a pause's frame held once
+  // more (--pause-frames 2).
+  replan::session::Playback player(replan::session::RunSpec::fromLesson(lesson));
   uint64_t advances = 0;
   while (!player.finished()) {
-    if (player.paused()) player.resume();
     const uint64_t before = player.totalMoves();
-    player.advance();
+    player.advance(player.lessonUnit());
     ++advances;
     REQUIRE((player.totalMoves() > before || player.paused() || player.finished()));
   }
-  CHECK(expected == 1 + advances + static_cast<uint64_t>(pauses));
+  CHECK(expected == 2 + 1 + advances + static_cast<uint64_t>(pauses));
   replan::Lesson bySteps = lesson;
   bySteps.playBy = replan::LessonMoment::Step;
   int stepPauses = 0;
@@ -116,12 +118,12 @@ TEST_CASE("render --lesson of a lesson played by move exports one frame per move
   CHECK(r.out.find("wrote " + std::to_string(expected) + " frames") != std::string::npos);
 }
 
-TEST_CASE("render --lesson to a video plays at the lesson's speed, a pause held one second", "[render][lesson]") {
+TEST_CASE("render --lesson to a video plays at the lesson's speed, the title card and pauses held 3 s", "[render][lesson]") {
   const std::string file = kLessons + "01-astar-fgh.lesson";
   const replan::Lesson lesson = replan::loadLesson(file);
   REQUIRE(lesson.speed == 2.0);
   int pauses = 0;
-  const uint64_t expected = expectedFrames(lesson, 2, &pauses);  // --pause-frames = fps = 2
+  const uint64_t expected = expectedFrames(lesson, 6, &pauses);  // --pause-seconds 3 at 2 frames/s
   const fs::path video = scratch() / "lesson01.mp4";
   const Run r = cli({"render", "--lesson", file, "--out", video.string(), "--size", "160x120"});
   INFO(r.err);

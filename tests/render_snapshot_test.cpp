@@ -179,7 +179,7 @@ TEST_CASE("snapshot: D* Lite after a repair, with rhs", "[render][snapshot]") {
                                "...@...",
                                ".......",
                                "......."});
-  headless::NavPane pane(*findPlanner("dstar-lite"), world, {0, 3}, {6, 3}, {}, {});
+  headless::NavPane pane(session::RunSpec::plain(world, {0, 3}, {6, 3}, {{"dstar-lite", {}}}), 0);
   // Walk until the first repair has finished and the agent moved on.
   while (!pane.done() && !(pane.planner().stats().searches >= 2 && pane.navigator().phase() == NavPhase::Moving &&
                            pane.navigator().moves() >= 3))

@@ -415,7 +415,7 @@ TEST_CASE("the built-in demo map equals assets/maps/demo.map", "[render]") {
 
 TEST_CASE("NavPane: a run ends at the goal with the whole trail in the scene", "[render]") {
   const Grid world = headless::demoMap();
-  headless::NavPane pane(*findPlanner("dstar-lite"), world, headless::kDemoStart, headless::kDemoGoal, {}, {});
+  headless::NavPane pane(session::RunSpec::plain(world, headless::kDemoStart, headless::kDemoGoal, {{"dstar-lite", {}}}), 0);
   int guard = 0;
   while (!pane.done() && ++guard < 100000) pane.step();
   REQUIRE(pane.navigator().phase() == NavPhase::Reached);

@@ -163,7 +163,7 @@ text = "A wall."
   }
 }
 
-TEST_CASE("a pause stops every pane at its moment with its caption; the next step goes on", "[session][lesson]") {
+TEST_CASE("a pause stops every pane at its moment with its caption, the next step goes on", "[session][lesson]") {
   Playback p(lessonSpec("02-replan-vs-repair.lesson"));
   CHECK(p.caption() == "Both agents see an empty room: both plan the straight line to the goal.");
   CHECK_FALSE(p.paused());
@@ -431,10 +431,10 @@ TEST_CASE("every play unit makes the same runs, changes by move included", "[ses
     return p;
   };
   const auto reference = playWith(PlayUnit::Expansion);
-  for (const PlayUnit unit : {PlayUnit::Move, PlayUnit::Search, PlayUnit::ToEnd}) {
+  for (const PlayUnit unit : {PlayUnit::Move, PlayUnit::AnyMove, PlayUnit::Search, PlayUnit::ToEnd}) {
     INFO("unit " << static_cast<int>(unit));
     const auto p = playWith(unit);
-    CHECK(p->step() == reference->step());
+    if (unit != PlayUnit::Move && unit != PlayUnit::Search) CHECK(p->step() == reference->step());  // all lock-step
     for (size_t i = 0; i < 3; ++i) {
       const RunSession &a = *p->session(i), &b = *reference->session(i);
       CHECK(a.navigator().trail() == b.navigator().trail());
@@ -449,18 +449,23 @@ TEST_CASE("every play unit makes the same runs, changes by move included", "[ses
   }
 }
 
-TEST_CASE("a move unit ends with the first agent's move, a search unit with the first search's end", "[session]") {
+TEST_CASE("move and search units step every pane through its own, any-move stops at the first agent's", "[session]") {
   const Grid g(20, 8, Connectivity::Eight);
   const RunSpec spec = RunSpec::plain(g, {1, 4}, {18, 4}, {{"astar", {}}, {"dijkstra", {}}});
   Playback p(spec);
-  p.advance(PlayUnit::Search);  // A* ends its search first; Dijkstra is still searching
-  CHECK(p.session(0)->navigator().phase() != NavPhase::Planning);
-  CHECK(p.session(1)->navigator().phase() == NavPhase::Planning);
-  CHECK(p.paneSteps(0) == p.paneSteps(1));  // lock-step
+  p.advance(PlayUnit::Search);  // each pane's first search, to its end
+  for (size_t i = 0; i < 2; ++i) CHECK(p.session(i)->navigator().phase() == NavPhase::Moving);
+  CHECK(p.paneSteps(0) < p.paneSteps(1));  // A* was through first and waited
   CHECK(p.totalMoves() == 0);
-  p.advance(PlayUnit::Move);
-  CHECK(p.session(0)->navigator().moves() == 1);
-  CHECK(p.session(1)->navigator().moves() == 0);
+  p.advance(PlayUnit::Move);  // one move each
+  for (size_t i = 0; i < 2; ++i) CHECK(p.session(i)->navigator().moves() == 1);
+  CHECK(p.log().units.size() == 2);
+  Playback q(spec);
+  q.advance(PlayUnit::AnyMove);  // lock-step until A*, searching less, moves
+  CHECK(q.session(0)->navigator().moves() == 1);
+  CHECK(q.session(1)->navigator().moves() == 0);
+  CHECK(q.paneSteps(0) == q.paneSteps(1));
+  CHECK(q.log().units.empty());  // lock-step by expansion: nothing to log
 }
 
 TEST_CASE("captions fill their live values from the panes at the moment they show", "[session][lesson]") {
@@ -548,11 +553,17 @@ TEST_CASE("a run replays from its spec and its edits to any step, exactly", "[se
       {60, {session::RunEdit::Kind::RelocateAgent, {2, 1}, false, 1}},
   };
   size_t next = 0;
-  while (true) {
-    for (; next < script.size() && script[next].first == live.step(); ++next)
+  for (int call = 0;; ++call) {
+    for (; next < script.size() && script[next].first <= live.step(); ++next)
       for (size_t i = 0; i < live.paneCount(); ++i) live.edit(i, script[next].second);
     states.back() = digest(live);  // the state at this step, its edits included
-    if (!live.stepOnce()) break;
+    // Steps as a client makes them: single steps, and units a pane at a time.
+    const uint64_t before = live.step();
+    if (call % 5 == 3) live.advance(PlayUnit::Move);
+    else if (call % 7 == 5) live.advance(PlayUnit::Search);
+    else live.stepOnce();
+    if (live.step() == before) break;
+    for (uint64_t k = before + 1; k < live.step(); ++k) states.push_back("");  // inside a unit: checked below
     states.push_back(digest(live));
   }
   REQUIRE(live.finished());
@@ -565,14 +576,21 @@ TEST_CASE("a run replays from its spec and its edits to any step, exactly", "[se
   std::vector<uint64_t> targets = {0, 1, 2, 3, 4, 9, 10, 11, 39, 40, 41, 59, 60, 61, last};
   for (uint64_t k = 5; k < last; k += std::max<uint64_t>(1, last / static_cast<uint64_t>(test_scale::scaled(12))))
     targets.push_back(k);
+  REQUIRE_FALSE(live.log().units.empty());
   for (const uint64_t k : targets) {
     INFO("step " << k << " of " << last);
-    const auto replayed = Playback::replay(spec, live.edits(), k);
+    const auto replayed = Playback::replay(spec, live.log(), k);
     REQUIRE(replayed->step() == k);
-    CHECK(digest(*replayed) == states[k]);
+    if (!states[k].empty()) CHECK(digest(*replayed) == states[k]);
   }
-  const auto all = Playback::replay(spec, live.edits(), last);
-  CHECK(all->edits() == live.edits());
+  // Inside a unit too: one step short of its end, then on to it.
+  for (const session::StampedUnit& u : live.log().units) {
+    const auto replayed = Playback::replay(spec, live.log(), u.step + 1);
+    REQUIRE(replayed->step() == u.step + 1);
+  }
+  const auto all = Playback::replay(spec, live.log(), last);
+  CHECK(all->log() == live.log());
+  CHECK(digest(*all) == states[last]);
 }
 
 TEST_CASE("a pane that cannot start is failed from the start, the others run", "[session]") {

@@ -1,7 +1,6 @@
-// One pane of an exported run (`replan-cli render`, the render tests): a
-// session::RunSession, stepped by expansion (step()), its scene drawn after
-// every few steps and its highlights cleared after every frame. The GUI runs
-// through the same session, so an export shows what the GUI shows.
+// One pane of a run for the render tests: a session::RunSession (pane i of a
+// session::RunSpec), stepped by expansion (step()). `replan-cli render` and
+// the GUI play their panes through session::Playback.
 #pragma once
 
 #include "replan/session/run_session.h"

@@ -26,15 +26,20 @@ Playback::Playback(RunSpec spec, Observer observer)
 
 Playback::~Playback() = default;
 
-std::unique_ptr<Playback> Playback::replay(RunSpec spec, const std::vector<StampedEdit>& edits, uint64_t step,
-                                           Observer observer) {
+std::unique_ptr<Playback> Playback::replay(RunSpec spec, const RunLog& log, uint64_t step, Observer observer) {
   auto p = std::make_unique<Playback>(std::move(spec), std::move(observer));
-  size_t next = 0;
+  size_t edit = 0, unit = 0;
   auto editsDue = [&] {
-    for (; next < edits.size() && edits[next].step <= p->step_; ++next) p->applyEdit(edits[next]);
+    for (; edit < log.edits.size() && log.edits[edit].step <= p->step_; ++edit) p->applyEdit(log.edits[edit]);
   };
   editsDue();
-  while (p->step_ < step && p->stepOnce()) editsDue();
+  while (p->step_ < step) {
+    const bool more = unit < log.units.size() && log.units[unit].step == p->step_
+                          ? p->advance(log.units[unit++].unit, step - p->step_) > 0
+                          : p->stepOnce();
+    if (!more) break;
+    editsDue();
+  }
   return p;
 }
 
@@ -150,7 +155,9 @@ void Playback::fireShared(bool force) {
   if (held) fireShared(true);
 }
 
-bool Playback::stepOnce() {
+bool Playback::stepOnce() { return stepOnce(nullptr); }
+
+bool Playback::stepOnce(const std::vector<uint8_t>* parked) {
   if (finished()) return false;
   ++step_;  // the step's events and pauses are at its end
   if (paused()) {  // leave the pause: the panes held at it take the events after it
@@ -167,35 +174,47 @@ bool Playback::stepOnce() {
   }
   std::vector<size_t> stepping;
   for (size_t i = 0; i < panes_.size(); ++i)
-    if (canStep(i)) stepping.push_back(i);
+    if (canStep(i) && !(parked && (*parked)[i])) stepping.push_back(i);
   for (const size_t i : stepping) stepPane(i);
   fireShared(false);
   return true;
 }
 
 uint64_t Playback::advance(PlayUnit unit, uint64_t maxSteps) {
+  if (unit == PlayUnit::Move || unit == PlayUnit::Search) return advancePanes(unit, maxSteps);
   const uint64_t movesBefore = totalMoves();
-  std::vector<uint8_t> planning(panes_.size());
   uint64_t made = 0;
-  while (made < maxSteps) {
-    for (size_t i = 0; i < panes_.size(); ++i)
-      planning[i] = panes_[i].session && panes_[i].session->navigator().phase() == NavPhase::Planning;
-    if (!stepOnce()) break;
+  while (made < maxSteps && stepOnce()) {
     ++made;
-    if (paused() || finished()) break;
-    bool complete = false;
-    switch (unit) {
-      case PlayUnit::Expansion: complete = true; break;
-      // != rather than >: a relocated agent's count starts over.
-      case PlayUnit::Move: complete = totalMoves() != movesBefore; break;
-      case PlayUnit::Search:
-        for (size_t i = 0; i < panes_.size(); ++i)
-          complete = complete || (planning[i] && !done(i) && panes_[i].session->navigator().phase() != NavPhase::Planning) ||
-                     (planning[i] && done(i));
-        break;
-      case PlayUnit::ToEnd: break;
+    if (paused() || finished() || unit == PlayUnit::Expansion) break;
+    // != rather than >: a relocated agent's count starts over.
+    if (unit == PlayUnit::AnyMove && totalMoves() != movesBefore) break;
+  }
+  return made;
+}
+
+uint64_t Playback::advancePanes(PlayUnit unit, uint64_t maxSteps) {
+  if (maxSteps == 0 || finished()) return 0;
+  log_.units.push_back({step_, unit});
+  const size_t n = panes_.size();
+  std::vector<uint8_t> parked(n, 0), planning(n, 0);
+  std::vector<uint64_t> moves(n, 0);
+  for (size_t i = 0; i < n; ++i)
+    if (panes_[i].session) moves[i] = panes_[i].session->navigator().moves();
+  uint64_t made = 0;
+  for (;;) {
+    for (size_t i = 0; i < n; ++i)
+      planning[i] = panes_[i].session && panes_[i].session->navigator().phase() == NavPhase::Planning;
+    if (!stepOnce(&parked)) break;
+    ++made;
+    bool waiting = false;  // a pane still on its way
+    for (size_t i = 0; i < n; ++i) {
+      if (parked[i] || !canStep(i)) continue;
+      const Navigator& nav = panes_[i].session->navigator();
+      parked[i] = unit == PlayUnit::Move ? nav.moves() != moves[i] : planning[i] && nav.phase() != NavPhase::Planning;
+      waiting = waiting || !parked[i];
     }
-    if (complete) break;
+    if (!waiting || paused() || finished() || made >= maxSteps) break;
   }
   return made;
 }
@@ -211,7 +230,7 @@ bool Playback::edit(size_t pane, const RunEdit& e) { return pane < panes_.size()
 
 bool Playback::applyEdit(const StampedEdit& stamped) {
   if (stamped.pane >= panes_.size()) return false;
-  edits_.push_back(stamped);
+  log_.edits.push_back(stamped);
   Pane& p = panes_[stamped.pane];
   if (!p.session || !p.error.empty()) return false;
   const RunEdit& e = stamped.edit;

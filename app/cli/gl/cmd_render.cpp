@@ -173,7 +173,9 @@ class FrameDrawer {
     render::Rect area{{0, 0}, {static_cast<float>(plan_.width), static_cast<float>(plan_.height)}};
     if (plan_.lesson) {  // the caption strip over the panes
       const float h = render::captionHeight(style_);
-      render::drawCaption(dl, {area.min, {area.max.x, area.min.y + h}}, frame.titleCard ? "" : playback.caption(), style_);
+      // On the title card the strip has the title (the card holds the first caption).
+      render::drawCaption(dl, {area.min, {area.max.x, area.min.y + h}},
+                          frame.titleCard ? playback.spec().title : playback.caption(), style_);
       area.min.y += h;
     }
     render::drawFrame(dl, area, inputs, style_, legend_);

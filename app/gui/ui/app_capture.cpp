@@ -57,7 +57,7 @@ std::vector<uint8_t> App::capturePanes(int& width, int& height) {
     dl->AddRectFilled(ImVec2(0, 0), ImVec2(static_cast<float>(w), static_cast<float>(h)), style.theme.background);
     if (lesson())
       render::drawCaption(dl, {{0, 0}, {static_cast<float>(w), pad + captionH - 4.0f}},
-                          player && !atTitleCard() ? player->caption() : "", style);
+                          !player ? "" : atTitleCard() ? player->spec().title : player->caption(), style);
     for (size_t i = 0; i < rects.size(); ++i)
       render::drawPane(dl, rects[i], sceneFor(static_cast<int>(i)), view_, *captureRenderers_[i], style);
     drawLessonTitleCard(dl, panesRect, style, false);

@@ -57,8 +57,8 @@ bool App::openLesson(const std::string& path) {
 float App::drawLessonCaption(ImDrawList* dl, const render::Rect& area, const render::DrawStyle& style) {
   const float h = render::captionHeight(style);
   const session::Playback* p = lessonPlayback();
-  // On the title card the card holds the first caption.
-  const std::string text = p && !atTitleCard() ? p->caption() : std::string();
+  // On the title card the strip has the title (the card holds the first caption).
+  const std::string text = !p ? std::string() : atTitleCard() ? p->spec().title : p->caption();
   lastCaptionDrawn_ = text;
   render::drawCaption(dl, {area.min, {area.max.x, area.min.y + h}}, text, style);
   return area.min.y + h + 4.0f;

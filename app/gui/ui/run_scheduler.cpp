@@ -134,8 +134,10 @@ void RunScheduler::startRuns() {
 }
 
 session::PlayUnit RunScheduler::unitOf(Granularity g) const {
-  if (g == Granularity::Move) return session::PlayUnit::Move;
-  return lesson_ && playback_ ? playback_->lessonUnit() : session::PlayUnit::Expansion;
+  // A lesson's panes step together by expansion step (its at_step moments);
+  // a Move is then until some agent has moved, as its play_by = "move" is.
+  if (lesson_ && playback_) return g == Granularity::Move ? session::PlayUnit::AnyMove : playback_->lessonUnit();
+  return g == Granularity::Move ? session::PlayUnit::Move : session::PlayUnit::Expansion;
 }
 
 void RunScheduler::leaveTitleCard() {
@@ -298,9 +300,9 @@ bool RunScheduler::previousPause() {
     return true;
   }
   const uint64_t target = *std::prev(it);
-  const std::vector<session::StampedEdit> edits = playback_->edits();
+  const session::RunLog log = playback_->log();
   for (auto& r : runs_) r->setNarrate(false);
-  playback_ = session::Playback::replay(spec(), edits, target, observer());
+  playback_ = session::Playback::replay(playback_->spec(), log, target, observer());
   for (size_t i = 0; i < runs_.size(); ++i) runs_[i]->attach(playback_.get(), i);
   refusalsNoted_.assign(runs_.size(), 0);
   for (auto& r : runs_) r->setNarrate(true);

@@ -7,9 +7,11 @@
 //
 // The clock. step() counts the playback's steps since the start; nothing
 // else moves a run, so the state after N steps is a function of the spec and
-// the edits made so far (each stamped with the step it was made at):
-// replay(spec, edits, N) re-creates it exactly (the coming timeline keeps
-// keyframes and replays from the nearest one). One step:
+// its log (log()): the edits made so far, each stamped with the step it was
+// made at, and the move and search units played (their steps step only the
+// panes that have not made their move yet). replay(spec, log, N) re-creates
+// it exactly (the coming timeline keeps keyframes and replays from the
+// nearest one). One step:
 //  1. Finished: nothing happens (stepOnce() returns false).
 //  2. Paused: the pause is left; every pane held at it goes on with the
 //     events after it at that moment; if another pause stops the playback
@@ -33,10 +35,13 @@
 // the playback goes on); every pane sees every change at the same moment of
 // its own run. Events at moment 0 are taken on construction.
 //
-// advance(unit) groups steps: one (Expansion), until some pane's agent has
-// moved (Move), until some pane's search ended (Search), or until every run
-// ended (ToEnd); each stops early at a pause or the end. A lesson step is
-// advance(lessonUnit()), its play_by.
+// advance(unit) groups steps: one (Expansion); lock-step by agent move (Move:
+// every pane until its agent has moved once, a pane that has moved waits for
+// the others) or by search (Search: every pane until its search under way,
+// or its next one, ended); until some pane's agent has moved (AnyMove, a
+// lesson's play_by = "move": the panes keep stepping together); or until
+// every run ended (ToEnd). Each stops early at a pause or the end. A lesson
+// step is advance(lessonUnit()).
 //
 // Captions may hold live values ({pane1.expanded}, replan/caption_fields.h):
 // caption() fills them from the panes as they are at the moment it is called.
@@ -73,7 +78,21 @@ struct StampedEdit {
   friend bool operator==(const StampedEdit&, const StampedEdit&) = default;
 };
 
-enum class PlayUnit : uint8_t { Expansion, Move, Search, ToEnd };
+enum class PlayUnit : uint8_t { Expansion, Move, AnyMove, Search, ToEnd };
+
+// A Move or Search unit as the playback played it: from step `step` on.
+struct StampedUnit {
+  uint64_t step = 0;
+  PlayUnit unit = PlayUnit::Move;
+  friend bool operator==(const StampedUnit&, const StampedUnit&) = default;
+};
+
+// What re-creates a run from its spec: its edits and its per-pane units.
+struct RunLog {
+  std::vector<StampedEdit> edits;
+  std::vector<StampedUnit> units;
+  friend bool operator==(const RunLog&, const RunLog&) = default;
+};
 
 class Playback {
  public:
@@ -97,11 +116,10 @@ class Playback {
   Playback& operator=(const Playback&) = delete;
   ~Playback();
 
-  // `spec` played from the start, `edits` made again at their steps, stepped
-  // until step() == `step` (or the end): the same state as when the edits
-  // were made live, and edits() == those up to `step`.
-  static std::unique_ptr<Playback> replay(RunSpec spec, const std::vector<StampedEdit>& edits, uint64_t step,
-                                          Observer observer = {});
+  // `spec` played from the start, the log's edits made again at their steps
+  // and its units played again, until step() == `step` (or the end): the same
+  // state as live, and log() == the part of `log` up to `step`.
+  static std::unique_ptr<Playback> replay(RunSpec spec, const RunLog& log, uint64_t step, Observer observer = {});
 
   const RunSpec& spec() const { return spec_; }
   size_t paneCount() const { return panes_.size(); }
@@ -134,7 +152,7 @@ class Playback {
   // Steps until `unit` is complete, a pause or the end, at most `maxSteps`;
   // returns the steps made.
   uint64_t advance(PlayUnit unit, uint64_t maxSteps = std::numeric_limits<uint64_t>::max());
-  PlayUnit lessonUnit() const { return spec_.playBy == LessonMoment::Move ? PlayUnit::Move : PlayUnit::Expansion; }
+  PlayUnit lessonUnit() const { return spec_.playBy == LessonMoment::Move ? PlayUnit::AnyMove : PlayUnit::Expansion; }
   // Clears every pane's highlighted cells (before a client's step or after its frame).
   void clearUpdated();
 
@@ -142,7 +160,8 @@ class Playback {
   // Applies `e` to pane `pane` now and logs it at step(); false if the run
   // refused it (still logged: replaying refuses it again) or has failed.
   bool edit(size_t pane, const RunEdit& e);
-  const std::vector<StampedEdit>& edits() const { return edits_; }
+  const std::vector<StampedEdit>& edits() const { return log_.edits; }
+  const RunLog& log() const { return log_; }
 
   // --- exporting ------------------------------------------------------------------
   struct ExportRule {
@@ -175,6 +194,10 @@ class Playback {
   };
   bool reached(const Pane& p, const LessonEvent& e) const;
   bool canStep(size_t i) const;
+  // One step; panes with `parked` set wait (a lock-step unit's panes that are through).
+  bool stepOnce(const std::vector<uint8_t>* parked);
+  // Move / Search: every pane through its own unit, lock-step.
+  uint64_t advancePanes(PlayUnit unit, uint64_t maxSteps);
   void stepPane(size_t i);
   // Pane i takes the events it has reached, in file order, up to a pause.
   void takeEvents(size_t i);
@@ -192,7 +215,7 @@ class Playback {
   size_t pause_ = kNone;  // the pause the playback is stopped at
   uint64_t step_ = 0;
   std::vector<uint64_t> pauseSteps_;
-  std::vector<StampedEdit> edits_;
+  RunLog log_;
 };
 
 // `text` with its live values ({paneN.FIELD}) filled from `playback`'s panes now.
