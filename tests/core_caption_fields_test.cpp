@@ -1,13 +1,18 @@
 // Live values in captions (replan/caption_fields.h): which placeholders a
-// lesson may use, the reader's file:line for the others, filling them; and
-// costs_ascii, the costs file's lines inline in a lesson.
+// lesson may use, the reader's (and `lesson --check`'s) file:line for the
+// others, filling them; and costs_ascii, the costs file's lines inline.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
 #include "replan/caption_fields.h"
 #include "replan/lesson.h"
+#include "run_cli.h"
+
+namespace fs = std::filesystem;
 
 using namespace replan;
 
@@ -89,4 +94,15 @@ TEST_CASE("costs_ascii gives the inline map's letters their costs, its errors ha
   } catch (const MapError& e) {
     CHECK(std::string(e.what()).find("'costs_ascii' goes with 'map_ascii'") != std::string::npos);
   }
+}
+
+TEST_CASE("cli: lesson --check rejects an unknown placeholder with file:line, exit 2") {
+  const fs::path file = cli_test::scratch() / "placeholder.lesson";
+  std::ofstream(file) << lessonWith("{pane1.expanded} and {pane2.cells}");
+  const cli_test::Run r = cli_test::cli({"lesson", "--check", file.string()});
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Catch::Contains(file.string() + ":12: 'text': unknown placeholder {pane2.cells}"));
+  std::ofstream(file) << lessonWith("{pane1.expanded} and {pane2.cost}");
+  CHECK(cli_test::cli({"lesson", "--check", file.string()}).code == 0);
 }

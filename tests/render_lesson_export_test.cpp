@@ -16,6 +16,7 @@
 
 #include "png.h"
 #include "replan/lesson.h"
+#include "replan/render/theme.h"
 #include "replan/session/playback.h"
 #include "run_cli.h"
 #include "video_probe.h"
@@ -188,4 +189,88 @@ TEST_CASE("render --lesson reports refused at_step changes as it does at_move on
     CHECK_THAT(r.err, Catch::Contains("dstar-lite: reached"));
   }
   CHECK(codes == std::vector<int>{0, 0});  // a refusal is a note, the export still succeeds
+}
+
+namespace {
+
+// A lesson with a pause and a change at the same move in `pauseFirst` order,
+// three panes side by side, a known world: the wall shows as blocked cells.
+fs::path pauseAndChangeLesson(bool pauseFirst) {
+  const std::string pause = "[[pause]]\nat_move = 2\ntext = \"P\"\n";
+  const std::string change = "[[change]]\nat_move = 2\ndo = [\"block 8,2\", \"block 8,3\", \"block 8,5\", \"block 8,6\"]\n";
+  const fs::path file = scratch() / (pauseFirst ? "pause-first.lesson" : "change-first.lesson");
+  std::ofstream(file) << "map_ascii = '''\n...............\n...............\n...............\n...............\n"
+                         "...............\n...............\n...............\n...............\n...............\n'''\n"
+                         "start = [1, 4]\ngoal = [13, 4]\nworld = \"known\"\nconnectivity = 4\n"
+                         "[[pane]]\nplanner = \"forward-astar\"\n[[pane]]\nplanner = \"mpgaa-star\"\n"
+                         "[[pane]]\nplanner = \"dstar-lite\"\n"
+                      << (pauseFirst ? pause + change : change + pause);
+  return file;
+}
+
+// Pixels of colour `c` in each third of the image (a pane each).
+std::vector<size_t> countPerThird(const std::vector<uint8_t>& px, int w, int h, ImU32 c) {
+  std::vector<size_t> n(3, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 4;
+      if (IM_COL32(px[i], px[i + 1], px[i + 2], 255) == c) ++n[static_cast<size_t>(x * 3 / w)];
+    }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("render --lesson: the frame at a pause shows the world as the file orders the pause and the change, in every pane",
+          "[render][lesson]") {
+  std::vector<std::vector<size_t>> walls;
+  for (const bool pauseFirst : {true, false}) {
+    INFO((pauseFirst ? "the pause, then the change" : "the change, then the pause"));
+    const fs::path dir = scratch() / (pauseFirst ? "pause-first-frames" : "change-first-frames");
+    const Run r = cli({"render", "--lesson", pauseAndChangeLesson(pauseFirst).string(), "--out", dir.string(), "--size",
+                       "1280x720", "--every", "100000", "--pause-frames", "1"});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    REQUIRE(frameCount(dir) == 4);  // the title card, the start, the pause, the end
+    int w = 0, h = 0;
+    const std::vector<uint8_t> px = replan::headless::readPng((dir / "frame_00002.png").string(), w, h);
+    walls.push_back(countPerThird(px, w, h, replan::render::Theme::dark().blockedCell));
+  }
+  for (size_t pane = 0; pane < 3; ++pane) {
+    INFO("pane " << pane + 1 << ": " << walls[0][pane] << " wall pixels with the pause first, " << walls[1][pane]
+                 << " with the change first");
+    // Four wall cells more (cells are about 27 px) with the change written first.
+    CHECK(walls[1][pane] >= walls[0][pane] + 4 * 20 * 20 / 2);
+  }
+}
+
+TEST_CASE("render --lesson: the title card first, held as long as a pause; --pause-seconds at the frame rate",
+          "[render][lesson]") {
+  const std::string file = kLessons + "05-tie-breaking.lesson";
+  const replan::Lesson lesson = replan::loadLesson(file);
+  REQUIRE(lesson.speed == 10.0);
+  int pauses = 0;
+  const uint64_t expected = expectedFrames(lesson, 5, &pauses);  // 0.5 s at the lesson's 10 frames/s
+  REQUIRE(pauses == 2);
+  const fs::path dir = scratch() / "title-card";
+  const Run r = cli({"render", "--lesson", file, "--out", dir.string(), "--size", "320x180", "--pause-seconds", "0.5"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(frameCount(dir) == expected);
+  // The title card's frames are the same picture, and the next frame differs.
+  auto pixels = [&](int k) {
+    int w = 0, h = 0;
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    return replan::headless::readPng((dir / name).string(), w, h);
+  };
+  for (int k = 1; k < 5; ++k) CHECK(pixels(k) == pixels(0));
+  CHECK(pixels(5) != pixels(0));
+
+  const Run both = cli({"render", "--lesson", file, "--out", dir.string(), "--pause-seconds", "1", "--pause-frames", "2"});
+  CHECK(both.code == 2);
+  CHECK(both.err.find("--pause-seconds: give --pause-frames or --pause-seconds, not both") != std::string::npos);
+  const Run plain = cli({"render", "--out", dir.string(), "--pause-seconds", "1"});
+  CHECK(plain.code == 2);
+  CHECK(plain.err.find("--pause-seconds: only with --lesson") != std::string::npos);
 }

@@ -235,6 +235,8 @@ class App {
   bool atTitleCard() const { return scheduler_.atTitleCard(); }
   // The runs' playback (any run, lesson or not); nullptr while nothing runs.
   const session::Playback* playback() const { return scheduler_.playback(); }
+  // The run the map and the panes make now (what Save run writes).
+  session::RunSpec runSpec() const { return scheduler_.spec(); }
   // The caption line the last frame drew over the panes.
   const std::string& captionDrawn() const { return lastCaptionDrawn_; }
   // The rows the Help window drew in the last frame (empty when it is closed).
