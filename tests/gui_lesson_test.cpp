@@ -16,6 +16,7 @@
 #include <string>
 
 #include "gui_harness.h"
+#include "lesson_texts.h"
 #include "replan/session/scene.h"
 #include "png.h"
 
@@ -188,18 +189,11 @@ TEST_CASE("PageDown and PageUp jump to the lesson's next and previous pause", "[
 
 namespace {
 
-// A lesson with a pause and a change at the same move in `pauseFirst` order,
-// three panes, a known world: the wall shows as blocked cells at once.
+// The lesson_text lesson with a pause and a change at the same move, a
+// known world: the wall shows as blocked cells at once.
 fs::path pauseAndChangeLesson(bool pauseFirst) {
-  const std::string pause = "[[pause]]\nat_move = 2\ntext = \"P\"\n";
-  const std::string change = "[[change]]\nat_move = 2\ndo = [\"block 8,3\", \"block 8,4\", \"block 8,5\"]\n";
   const fs::path file = scratchDir() / (pauseFirst ? "pause-first.lesson" : "change-first.lesson");
-  std::ofstream(file) << "map_ascii = '''\n...............\n...............\n...............\n...............\n"
-                         "...............\n...............\n...............\n...............\n...............\n'''\n"
-                         "start = [1, 4]\ngoal = [13, 4]\nworld = \"known\"\nconnectivity = 4\n"
-                         "[[pane]]\nplanner = \"forward-astar\"\n[[pane]]\nplanner = \"mpgaa-star\"\n"
-                         "[[pane]]\nplanner = \"dstar-lite\"\n"
-                      << (pauseFirst ? pause + change : change + pause);
+  std::ofstream(file) << lesson_text::pauseAndChange(pauseFirst, lesson_text::kThreePanes, "known");
   return file;
 }
 
@@ -223,7 +217,7 @@ TEST_CASE("a pause and a change at one move: the frame at the pause shows the wo
     for (int i = 0; i < 3; ++i) {
       INFO("pane " << i + 1);
       CHECK(app.pane(i).result().moves == 2);
-      for (const int y : {3, 5}) {  // (8,4) lies under the plan's line
+      for (const int y : {3, 5}) {
         const ImVec2 c = h.cellCenter({8, y}, i);
         const size_t at = (static_cast<size_t>(c.y) * 1280 + static_cast<size_t>(c.x)) * 4;
         const ImU32 colour = IM_COL32(h.pixels()[at], h.pixels()[at + 1], h.pixels()[at + 2], 255);

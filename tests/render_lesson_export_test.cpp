@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "lesson_texts.h"
 #include "png.h"
 #include "replan/lesson.h"
 #include "replan/render/theme.h"
@@ -193,18 +194,11 @@ TEST_CASE("render --lesson reports refused at_step changes as it does at_move on
 
 namespace {
 
-// A lesson with a pause and a change at the same move in `pauseFirst` order,
-// three panes side by side, a known world: the wall shows as blocked cells.
+// The lesson_text lesson with a pause and a change at the same move, three
+// panes side by side, a known world: the wall shows as blocked cells.
 fs::path pauseAndChangeLesson(bool pauseFirst) {
-  const std::string pause = "[[pause]]\nat_move = 2\ntext = \"P\"\n";
-  const std::string change = "[[change]]\nat_move = 2\ndo = [\"block 8,2\", \"block 8,3\", \"block 8,5\", \"block 8,6\"]\n";
   const fs::path file = scratch() / (pauseFirst ? "pause-first.lesson" : "change-first.lesson");
-  std::ofstream(file) << "map_ascii = '''\n...............\n...............\n...............\n...............\n"
-                         "...............\n...............\n...............\n...............\n...............\n'''\n"
-                         "start = [1, 4]\ngoal = [13, 4]\nworld = \"known\"\nconnectivity = 4\n"
-                         "[[pane]]\nplanner = \"forward-astar\"\n[[pane]]\nplanner = \"mpgaa-star\"\n"
-                         "[[pane]]\nplanner = \"dstar-lite\"\n"
-                      << (pauseFirst ? pause + change : change + pause);
+  std::ofstream(file) << lesson_text::pauseAndChange(pauseFirst, lesson_text::kThreePanes, "known");
   return file;
 }
 

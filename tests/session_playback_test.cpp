@@ -16,6 +16,7 @@
 #include "replan/registry.h"
 #include "replan/session/playback.h"
 #include "replan/session/scene.h"
+#include "lesson_texts.h"
 #include "test_scale.h"
 
 using namespace replan;
@@ -130,13 +131,7 @@ TEST_CASE("a lesson with a change after a pause at one move plays as the run scr
 }
 
 TEST_CASE("a lesson with changes by expansion step plays as the same run scripted by hand", "[session][lesson]") {
-  const RunSpec spec = specOfText(R"(
-map_ascii = '''
-....................
-....................
-....................
-....................
-'''
+  const RunSpec spec = specOfText(lesson_text::openRoom(20, 4) + R"(
 start = [0, 1]
 goal = [19, 1]
 world = "known"
@@ -193,35 +188,18 @@ TEST_CASE("a one-pane lesson pauses at its expansion step", "[session][lesson]")
   CHECK(p.caption().rfind("Find the open cells' f values", 0) == 0);
 }
 
-namespace {
-
-// A lesson with a pause and a change at the same move, in `pauseFirst` order.
-std::string pauseAndChange(bool pauseFirst, const std::string& panes) {
-  const std::string pause = "[[pause]]\nat_move = 2\ntext = \"P\"\n";
-  const std::string change = "[[change]]\nat_move = 2\ndo = [\"block 8,3\", \"block 8,4\", \"block 8,5\"]\n";
-  return "map_ascii = '''\n...............\n...............\n...............\n...............\n"
-         "...............\n...............\n...............\n...............\n...............\n'''\n"
-         "start = [1, 4]\ngoal = [13, 4]\nworld = \"unknown\"\nconnectivity = 4\n" +
-         panes + (pauseFirst ? pause + change : change + pause);
-}
-
-const std::string kThreePanes =
-    "[[pane]]\nplanner = \"forward-astar\"\n[[pane]]\nplanner = \"mpgaa-star\"\n[[pane]]\nplanner = \"dstar-lite\"\n";
-
-}  // namespace
-
 TEST_CASE("a pause shows the world as it is at that point of the file, in every pane", "[session][lesson]") {
   for (const bool pauseFirst : {true, false}) {
     INFO((pauseFirst ? "the pause, then the change" : "the change, then the pause"));
-    Playback p(specOfText(pauseAndChange(pauseFirst, kThreePanes)));
+    Playback p(specOfText(lesson_text::pauseAndChange(pauseFirst, lesson_text::kThreePanes, "unknown")));
     REQUIRE(toNextPause(p));
     for (size_t i = 0; i < 3; ++i) {
       INFO("pane " << i + 1);
       CHECK(p.session(i)->navigator().moves() == 2);
-      CHECK(wallUp(*p.session(i), {8, 4}) == !pauseFirst);
+      CHECK(wallUp(*p.session(i), {8, 3}) == !pauseFirst);
     }
     REQUIRE(p.stepOnce());  // on from the pause: every pane has the wall now
-    for (size_t i = 0; i < 3; ++i) CHECK(wallUp(*p.session(i), {8, 4}));
+    for (size_t i = 0; i < 3; ++i) CHECK(wallUp(*p.session(i), {8, 3}));
   }
 }
 
@@ -240,12 +218,7 @@ TEST_CASE("lesson 07: at its pause no pane has the wall yet, after it every pane
 
 TEST_CASE("pauses at moves and at steps that cross stop the playback in file order", "[session][lesson]") {
   // Pane 2 (RTAA*, lookahead 1) moves after 2 steps; pane 1 (A*) plans 8+.
-  const RunSpec spec = specOfText(R"(
-map_ascii = '''
-....................
-....................
-....................
-'''
+  const RunSpec spec = specOfText(lesson_text::openRoom(20, 3) + R"(
 start = [0, 1]
 goal = [19, 1]
 world = "known"
@@ -384,12 +357,7 @@ TEST_CASE("a lesson played by move reaches the same moments, captions and pauses
   }
   SECTION("the wall lesson (changes at moves)") { requireMovesPlaySameAsSteps(lessonSpec("02-replan-vs-repair.lesson")); }
   SECTION("pauses, captions and changes at expansion steps between two moves") {
-    const RunSpec spec = specOfText(R"(
-map_ascii = '''
-....................
-....................
-....................
-'''
+    const RunSpec spec = specOfText(lesson_text::openRoom(20, 3) + R"(
 start = [0, 1]
 goal = [19, 1]
 play_by = "move"

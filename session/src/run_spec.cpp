@@ -68,14 +68,6 @@ void RunSpec::addChanges(const std::vector<WorldChange>& changes) {
   });
 }
 
-std::vector<WorldChange> RunSpec::changesByMove() const {
-  std::vector<WorldChange> out;
-  for (const LessonEvent& e : timeline)
-    if (e.kind == LessonEvent::Kind::Change && e.moment == LessonMoment::Move)
-      out.insert(out.end(), e.changes.begin(), e.changes.end());
-  return out;
-}
-
 RunSpec RunSpec::fromLesson(const Lesson& lesson) {
   RunSpec s;
   s.title = lesson.title;

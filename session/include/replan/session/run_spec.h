@@ -72,8 +72,6 @@ struct RunSpec {
   bool isLesson() const;
   // Adds changes by move (a --changes file) as one [[change]] per move count.
   void addChanges(const std::vector<WorldChange>& changes);
-  // The timeline's changes by move (as Lesson::changesByMove).
-  std::vector<WorldChange> changesByMove() const;
 
   // From a lesson: everything it sets.
   static RunSpec fromLesson(const Lesson& lesson);
