@@ -33,7 +33,7 @@ std::string slurp(const fs::path& p) {
 
 }  // namespace
 
-TEST_CASE("Save run writes the GUI's runs; opening the file gives the same spec and the same runs", "[gui]") {
+TEST_CASE("Save run writes the GUI's runs, opening the file gives the same spec and the same runs", "[gui]") {
   Harness h;
   App& app = h.app();
   emptyGrid(h, 22, 12, {1, 6}, {20, 6});
@@ -100,7 +100,7 @@ TEST_CASE("a lesson saved as a run opens again as the lesson, on its title card"
   CHECK(app.pane(0).result().moves == 2);
 }
 
-TEST_CASE("Save run over an existing file asks first; Cancel keeps the file", "[gui]") {
+TEST_CASE("Save run over an existing file asks first, Cancel keeps the file", "[gui]") {
   Harness h;
   App& app = h.app();
   const fs::path file = scratchDir() / "existing.run";

@@ -238,7 +238,7 @@ TEST_CASE("render --lesson: the frame at a pause shows the world as the file ord
   }
 }
 
-TEST_CASE("render --lesson: the title card first, held as long as a pause; --pause-seconds at the frame rate",
+TEST_CASE("render --lesson: the title card first, held as long as a pause, --pause-seconds at the frame rate",
           "[render][lesson]") {
   const std::string file = kLessons + "05-tie-breaking.lesson";
   const replan::Lesson lesson = replan::loadLesson(file);
@@ -267,4 +267,38 @@ TEST_CASE("render --lesson: the title card first, held as long as a pause; --pau
   const Run plain = cli({"render", "--out", dir.string(), "--pause-seconds", "1"});
   CHECK(plain.code == 2);
   CHECK(plain.err.find("--pause-seconds: only with --lesson") != std::string::npos);
+}
+
+TEST_CASE("render --spec exports a saved run: a plain one without title card, a lesson with it", "[render][lesson]") {
+  using replan::session::RunSpec;
+  RunSpec plain = RunSpec::plain(replan::Grid(12, 6, replan::Connectivity::Four), {0, 2}, {11, 2},
+                                 {{"astar", {}}, {"dstar-lite", {}}});
+  plain.addChanges({{2, {5, 2}, true, 1, {}}});
+  const fs::path file = scratch() / "plain.run";
+  replan::session::saveRunSpec(file.string(), plain);
+  // The frames by the export's rule: the start, every step, the end.
+  replan::session::Playback counted(plain);
+  const uint64_t expected = counted.play({}, [](const replan::session::Playback::Frame&) {});
+  uint64_t steps = 0;
+  replan::session::Playback stepped(plain);
+  while (stepped.stepOnce()) ++steps;
+  CHECK(expected == steps + 1);  // the start, then one per step, the last one the final state
+  const fs::path dir = scratch() / "plain-run";
+  const Run r = cli({"render", "--spec", file.string(), "--out", dir.string(), "--size", "160x90"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(frameCount(dir) == expected);
+  CHECK_THAT(r.err, Catch::Contains("dstar-lite: reached"));
+
+  const fs::path lessonRun = scratch() / "lesson.run";
+  replan::session::saveRunSpec(lessonRun.string(), replan::session::loadRunSpec(kLessons + "01-astar-fgh.lesson"));
+  int pauses = 0;
+  const uint64_t withCard = expectedFrames(replan::loadLesson(lessonRun.string()), 2, &pauses);
+  const fs::path ldir = scratch() / "lesson-run";
+  const Run l = cli({"render", "--spec", lessonRun.string(), "--out", ldir.string(), "--size", "160x90", "--pause-frames", "2"});
+  INFO(l.err);
+  REQUIRE(l.code == 0);
+  CHECK(frameCount(ldir) == withCard);
+  const Run clash = cli({"render", "--spec", file.string(), "--lesson", lessonRun.string(), "--out", ldir.string()});
+  CHECK(clash.code == 2);
 }

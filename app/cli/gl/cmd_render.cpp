@@ -124,7 +124,7 @@ ExportPlan planOf(const Args& args, const session::RunSpec& spec) {
   const Args::Dimensions size = args.dimensions("size", 64, 64, 8192);
   p.width = size.width;
   p.height = size.height;
-  p.lesson = !runFileOf(args).empty() && spec.isLesson();
+  p.lesson = args.given("lesson") || (args.given("spec") && spec.isLesson());  // a saved plain run has neither
   p.rule.every = static_cast<uint64_t>(args.integer("every", 1, 1'000'000'000));
   p.rule.maxFrames = static_cast<uint64_t>(args.integer("max-frames", 1, 10'000'000));
   for (const char* name : {"pause-frames", "pause-seconds"})
@@ -140,7 +140,7 @@ ExportPlan planOf(const Args& args, const session::RunSpec& spec) {
     if (p.fps > most)
       throw ArgError("--fps " + std::to_string(p.fps) + ": a GIF plays at most " +
                      std::to_string(video::VideoWriter::kMaxGifFps) + " frames/s (its delays are in 1/100 s)");
-  } else if (!runFileOf(args).empty()) {  // a lesson plays at its speed: one frame per lesson step
+  } else if (p.lesson) {  // a lesson plays at its speed: one frame per lesson step
     p.fps = static_cast<int>(
         std::clamp(std::lround(spec.speed), static_cast<long>(video::VideoWriter::kMinFps), static_cast<long>(most)));
   }
@@ -326,7 +326,8 @@ int cmdRender(int argc, char** argv) {
             "session/playback.h), every --every lesson steps and at every pause; the title card and every pause "
             "hold --pause-seconds. The map, planner and run options come from the lesson and may not be given.");
   args.note("Without --map, `replan-cli render --out frames` exports the demo: D* Lite walking into two walls it "
-            "could not see and repairing its plan; `--out run.mp4` (or .webm, .gif) makes it one video file.\nPrints "
+            "could not see and repairing its plan; `--out run.mp4` (or another " + video::videoExtensions() +
+            " file) makes it one video file.\nPrints "
             "the number of frames and their folder or file on stdout; per planner outcome and frames/s on stderr, and "
             "a progress bar for a video export that takes more than a second.");
   return runCommand(args, argc, argv, [&] { return run(args); });

@@ -40,7 +40,8 @@ bool App::openLesson(const std::string& path) {
   selected_ = 0;
   settings_.addRecent(fs::absolute(path).lexically_normal().string());
   const size_t panes = spec.panes.size();
-  if (!spec.isLesson() && spec.timeline.empty()) {  // a saved GUI state: its panes and options
+  const bool asLesson = fs::path(path).extension() == ".lesson" || spec.isLesson() || !spec.timeline.empty();
+  if (!asLesson) {  // a saved GUI state: its panes and options
     setPaneCount(static_cast<int>(panes));
     for (size_t i = 0; i < panes; ++i) pane(static_cast<int>(i)).setConfig(RunConfig::of(spec.panes[i], spec.navigation));
     syncPaneViews();
