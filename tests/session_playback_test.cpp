@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <sstream>
@@ -572,4 +573,25 @@ TEST_CASE("a pane that cannot start is failed from the start, the others run", "
   }
   CHECK(p.finished());
   CHECK(p.session(0)->navigator().result().reached);
+}
+
+TEST_CASE("the shipped lessons stop at their pauses in file order, and lesson 06's captions hold", "[session][lesson]") {
+  for (const auto& entry : std::filesystem::directory_iterator(REPLAN_ASSETS_DIR "/lessons")) {
+    if (entry.path().extension() != ".lesson") continue;
+    INFO(entry.path().filename().string());
+    Playback p(RunSpec::fromLesson(loadLesson(entry.path().string())));
+    std::vector<int> lines;
+    while (toNextPause(p)) lines.push_back(p.pauseLine());
+    CHECK_FALSE(lines.empty());
+    CHECK(std::is_sorted(lines.begin(), lines.end()));
+  }
+  // Lesson 06: the step-8 pause (line 45) first; at the move-1 pause every
+  // agent has found a path and moved, as its text says.
+  Playback p(lessonSpec("06-new-planners.lesson"));
+  REQUIRE(toNextPause(p));
+  CHECK(p.pauseLine() == 45);
+  REQUIRE(toNextPause(p));
+  CHECK(p.pauseLine() == 53);
+  CHECK(p.caption().rfind("Every agent has found a path and moved.", 0) == 0);
+  for (size_t i = 0; i < 4; ++i) CHECK(p.session(i)->navigator().moves() >= 1);
 }

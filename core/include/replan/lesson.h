@@ -44,6 +44,9 @@
 // first); at_step = N is after N expansion steps of the run, the GUI's Step
 // (Navigator::stepExpansion: until the planner expands once more or the
 // agent moves once more).
+// Events at one moment fire in file order, a pause shows the world as it is
+// at that point of the file, and every pane takes every change at the same
+// moment of its own run: session/playback.h plays a lesson by these rules.
 // play_by says what one lesson step of playback is (what `speed` counts and
 // what the GUI's Step and each exported frame show): "step", one expansion
 // step of every pane, or "move", expansion steps until some pane's agent has
