@@ -116,3 +116,18 @@ TEST_CASE("Save run over an existing file asks first, Cancel keeps the file", "[
   CHECK(slurp(file).find("[[pane]]") != std::string::npos);
   CHECK_NOTHROW(replan::session::loadRunSpec(file.string()));
 }
+
+TEST_CASE("a run with options the panels do not hold opens as its spec says", "[gui]") {
+  replan::session::RunSpec spec = replan::session::RunSpec::plain(replan::Grid(10, 4, replan::Connectivity::Four),
+                                                                  {0, 1}, {9, 1}, {{"astar", {}}});
+  spec.panes[0].search.order = replan::NeighborOrder::parse("DRUL");
+  spec.navigation.maxMoves = 40;
+  const fs::path file = scratchDir() / "order.run";
+  replan::session::saveRunSpec(file.string(), spec);
+  Harness h;
+  App& app = h.app();
+  REQUIRE(app.openFile(file.string()));
+  REQUIRE(app.lesson() != nullptr);  // played from its spec, not from the panels' options
+  CHECK(replan::session::sameSpec(app.runSpec(), replan::session::loadRunSpec(file.string())));
+  CHECK(app.runSpec().panes[0].search.order.str() == "DRUL");
+}

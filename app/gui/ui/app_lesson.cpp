@@ -5,6 +5,7 @@
 // render --lesson`. A .run file (File > Save run) opens the same way: as a
 // lesson if it has a title or a timeline, else as the map and panes it holds.
 // A bad file is an error message (file:line) and changes nothing.
+#include <algorithm>
 #include <filesystem>
 #include <utility>
 
@@ -40,7 +41,15 @@ bool App::openLesson(const std::string& path) {
   selected_ = 0;
   settings_.addRecent(fs::absolute(path).lexically_normal().string());
   const size_t panes = spec.panes.size();
-  const bool asLesson = fs::path(path).extension() == ".lesson" || spec.isLesson() || !spec.timeline.empty();
+  // The panels hold planners, parameters, tie-break, heuristic, world and
+  // sensor; a run with more (an order, a replan rule, a move bound) plays as
+  // its spec says, like a lesson.
+  const bool panelsHoldIt =
+      spec.navigation.replan == NavigatorOptions::Replan::WhenInvalidated && spec.navigation.maxMoves == 0 &&
+      std::all_of(spec.panes.begin(), spec.panes.end(),
+                  [](const session::PaneSpec& p) { return p.search.order.cardinal == NeighborOrder{}.cardinal; });
+  const bool asLesson =
+      fs::path(path).extension() == ".lesson" || spec.isLesson() || !spec.timeline.empty() || !panelsHoldIt;
   if (!asLesson) {  // a saved GUI state: its panes and options
     setPaneCount(static_cast<int>(panes));
     for (size_t i = 0; i < panes; ++i) pane(static_cast<int>(i)).setConfig(RunConfig::of(spec.panes[i], spec.navigation));
